@@ -1,0 +1,281 @@
+"""Speed benchmark of the simulator against the published simulators' dense MNA solve.
+
+Measured, never asserted: ``nwnbook bench`` (or ``benchmarks/bench_simulator.py``) prints
+steps/s of :class:`nwnbook.simulate.Simulator` and of a plain reference loop (the full
+``(N + K)`` MNA system with ``numpy.linalg.solve`` every step, conductance and state
+updates in NumPy, as in the group's code) in the same process with one BLAS thread,
+their ratio, and the largest relative difference of one-step node voltages computed
+from identical junction states.
+
+Operating points are set by the drive: the weighted input scheme's biases
+``+-U(2.5 a, 5 a)`` (V) on 25 inputs with one ground, plus ``a * w_j * u(t)`` for a test
+signal ``u``; ``off`` keeps every electrode within ``+-V_set / 2`` so that no junction
+can switch on, and ``10%``/``50%`` pick ``a`` by bisection so that the fraction of
+junctions with ``|lambda| >= lambda_crit`` after a warm-up is near the target.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from .circuit import choose_electrodes, solve_mna_dense
+from .junction import JunctionParams, conductance, update_state
+from .network import NanowireNetwork, paper_network
+from .simulate import Record, Simulator, SolverOptions
+
+__all__ = ["OperatingPoint", "bench_drive", "format_table", "reference_steps", "run_benchmark"]
+
+N_INPUTS = 25
+
+
+@dataclass(frozen=True)
+class OperatingPoint:
+    """A named drive regime: target fraction of junctions ON (None = all off)."""
+
+    name: str
+    on_fraction: float | None
+
+
+OPERATING_POINTS = (
+    OperatingPoint("off", None),
+    OperatingPoint("10% on", 0.10),
+    OperatingPoint("50% on", 0.50),
+)
+
+
+def bench_drive(n_steps: int, amplitude: float, seed: int, dt: float) -> np.ndarray:
+    """Drive (n_steps, 25) of the weighted scheme with amplitude ``amplitude`` (V).
+
+    Electrode j: ``bias_j + amplitude * w_j * u(t)``, ``w_j ~ U(-1, 1)``,
+    ``bias_j = +-U(2.5, 5) * amplitude``, ``u`` a two-tone test signal in [-0.5, 0.5].
+    """
+    rng = np.random.default_rng(seed)
+    w = rng.uniform(-1.0, 1.0, N_INPUTS)
+    bias = rng.choice([-1.0, 1.0], N_INPUTS) * rng.uniform(2.5, 5.0, N_INPUTS)
+    t = dt * np.arange(n_steps)
+    u = 0.3 * np.sin(2 * np.pi * 0.06 * t) + 0.2 * np.sin(2 * np.pi * 0.26 * t)
+    return amplitude * (bias[None, :] + w[None, :] * u[:, None])
+
+
+def _on_fraction(sim: Simulator) -> float:
+    return float(np.mean(np.abs(sim.lam) >= sim.params.lambda_crit))
+
+
+def _simulator(net: NanowireNetwork, seed: int, dt: float, solver: SolverOptions) -> Simulator:
+    inputs, ground = choose_electrodes(net.n_nodes, N_INPUTS, seed)
+    return Simulator(net, inputs, ground, dt, solver=solver)
+
+
+def _amplitude_for(net, point, seed, dt, solver, warmup) -> float:
+    """Drive amplitude (V) reaching the operating point (bisection in log amplitude)."""
+    if point.on_fraction is None:
+        return JunctionParams().v_set / 2 / 5.0  # |bias| <= 5 a = V_set / 2: nothing switches
+    lo, hi = 1e-3, 1.0
+    for _ in range(10):
+        mid = float(np.sqrt(lo * hi))
+        sim = _simulator(net, seed, dt, solver)
+        sim.run(bench_drive(warmup, mid, seed, dt), record=Record(nodes=None))
+        if _on_fraction(sim) < point.on_fraction:
+            lo = mid
+        else:
+            hi = mid
+    return float(np.sqrt(lo * hi))
+
+
+def reference_steps(
+    net: NanowireNetwork,
+    inputs,
+    ground,
+    lam: np.ndarray,
+    drive: np.ndarray,
+    dt: float,
+    params: JunctionParams | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The reference loop: NumPy conductance, dense MNA solve, NumPy state update.
+
+    Returns the node voltages (S, N) and the final states (E,).
+    """
+    p = params or JunctionParams()
+    electrodes = np.concatenate([inputs, ground])
+    lam = lam.copy()
+    out = np.empty((drive.shape[0], net.n_nodes))
+    zeros = np.zeros(len(ground))
+    for s in range(drive.shape[0]):
+        g = conductance(lam, p)
+        v = solve_mna_dense(
+            g, net.edges, net.n_nodes, electrodes, np.concatenate([drive[s], zeros])
+        )
+        out[s] = v
+        lam = update_state(lam, v[net.edges[:, 0]] - v[net.edges[:, 1]], dt, p)
+    return out, lam
+
+
+def _time_point(net, point, seed, dt, solver, warmup, steps, ref_steps, compare_steps):
+    amplitude = _amplitude_for(net, point, seed, dt, solver, warmup)
+    drive = bench_drive(warmup + steps + compare_steps, amplitude, seed, dt)
+    sim = _simulator(net, seed, dt, solver)
+    sim.run(drive[:warmup], record=Record(nodes=None))
+    refactors0 = sim.refactors
+    t0 = time.perf_counter()
+    res = sim.run(drive[warmup : warmup + steps], record=Record(nodes=None))
+    elapsed = time.perf_counter() - t0
+    on = _on_fraction(sim)
+    # One-step comparison at identical states, on the simulator's live solver state.
+    tail = sim.run(drive[warmup + steps :], record=Record(conductance=True))
+    electrodes = np.concatenate([sim.inputs, sim.ground])
+    worst = 0.0
+    for k in range(compare_steps):
+        volts = np.concatenate([tail.electrode_voltages[k], np.zeros(sim.ground.size)])
+        ref = solve_mna_dense(tail.conductance[k], net.edges, net.n_nodes, electrodes, volts)
+        worst = max(worst, float(np.max(np.abs(tail.node_voltages[k] - ref)) / np.max(np.abs(ref))))
+    record = {
+        "nodes": net.n_nodes,
+        "edges": net.n_edges,
+        "operating_point": point.name,
+        "on_fraction": on,
+        "amplitude_V": amplitude,
+        "preconditioner": sim.mode,
+        "steps": steps,
+        "steps_per_s": steps / elapsed,
+        "mean_iterations": float(res.iterations.mean()),
+        "refactors": sim.refactors - refactors0,
+        "max_rel_diff": worst,
+        "reference_steps_per_s": None,
+        "ratio": None,
+    }
+    if ref_steps:
+        reference_steps(net, sim.inputs, sim.ground, sim.lam, drive[:1], dt)  # compile, warm up
+        t0 = time.perf_counter()
+        reference_steps(
+            net, sim.inputs, sim.ground, sim.lam, drive[warmup : warmup + ref_steps], dt
+        )
+        ref_rate = ref_steps / (time.perf_counter() - t0)
+        record["reference_steps_per_s"] = ref_rate
+        record["ratio"] = record["steps_per_s"] / ref_rate
+    return record
+
+
+def _parallel_worker(args) -> float:
+    n_nodes, seed, dt, steps = args
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(1):
+        net = paper_network(seed, n_nodes=n_nodes)
+        sim = _simulator(net, seed, dt, SolverOptions())
+        drive = bench_drive(steps, 0.02, seed, dt)
+        sim.run(drive[:20], record=Record(nodes=None))
+        t0 = time.perf_counter()
+        sim.run(drive[20:], record=Record(nodes=None))
+        return (steps - 20) / (time.perf_counter() - t0)
+
+
+def run_benchmark(
+    sizes=(250, 500, 1000, 2000, 5000),
+    steps: int = 600,
+    warmup: int = 300,
+    ref_steps: int = 40,
+    compare_steps: int = 10,
+    dt: float = 0.05,
+    seed: int = 0,
+    preconditioners=("dense", "dense32"),
+    processes: int = 2,
+    progress=print,
+) -> dict:
+    """Run the benchmark; returns ``{"records": [...], "sizes": [...], "parallel": {...}}``.
+
+    ``records`` hold one entry per (preconditioner, operating point) on the paper-size
+    network with the reference's steps/s and the ratio; ``sizes`` the steps/s of the
+    default solver at ``10% on`` for each size (the reference only up to 1,000 nodes);
+    ``parallel`` the aggregate steps/s of ``processes`` independent realisations, one
+    process each.
+    """
+    from threadpoolctl import threadpool_limits
+
+    out: dict = {"records": [], "sizes": [], "parallel": {}}
+    with threadpool_limits(1):
+        net = paper_network(seed)
+        for name in preconditioners:
+            for point in OPERATING_POINTS:
+                rec = _time_point(
+                    net,
+                    point,
+                    seed,
+                    dt,
+                    SolverOptions(preconditioner=name),
+                    warmup,
+                    steps,
+                    ref_steps,
+                    compare_steps,
+                )
+                out["records"].append(rec)
+                progress(_row(rec))
+        for n in sizes:
+            size_net = paper_network(seed, n_nodes=n)
+            few = max(20, min(steps, int(steps * 500 / n)))
+            rec = _time_point(
+                size_net,
+                OPERATING_POINTS[1],
+                seed,
+                dt,
+                SolverOptions(),
+                min(warmup, few),
+                few,
+                ref_steps if n <= 1000 else 0,
+                3,
+            )
+            out["sizes"].append(rec)
+            progress(_row(rec))
+    if processes > 1:
+        ctx = mp.get_context("spawn")
+        jobs = [(500, seed + k, dt, steps) for k in range(processes)]
+        t0 = time.perf_counter()
+        with ctx.Pool(processes) as pool:
+            rates = pool.map(_parallel_worker, jobs)
+        out["parallel"] = {
+            "processes": processes,
+            "per_process_steps_per_s": rates,
+            "aggregate_steps_per_s": float(sum(rates)),
+            "wall_s": time.perf_counter() - t0,
+            "cpu_count": os.cpu_count(),
+        }
+        progress(f"parallel: {processes} processes, aggregate {sum(rates):,.0f} steps/s")
+    return out
+
+
+def _row(rec: dict) -> str:
+    ref = rec["reference_steps_per_s"]
+    ref_txt = f"{ref:8.0f}" if ref else "       -"
+    ratio = f"{rec['ratio']:6.1f}x" if rec["ratio"] else "      -"
+    return (
+        f"{rec['nodes']:6d} {rec['edges']:7d} {rec['operating_point']:>7s} "
+        f"{rec['on_fraction']:6.1%} {rec['preconditioner']:>8s} {rec['steps_per_s']:8.0f} "
+        f"{ref_txt} {ratio} {rec['mean_iterations']:6.2f} {rec['refactors']:5d} "
+        f"{rec['max_rel_diff']:9.1e}"
+    )
+
+
+HEADER = " nodes   edges   point    on%   solver  steps/s  ref/s    ratio  iters refac  rel.diff"
+
+
+def format_table(result: dict) -> str:
+    """The benchmark as a plain-text table."""
+    lines = ["Paper-size network (one BLAS thread):", HEADER]
+    lines += [_row(r) for r in result["records"]]
+    lines += ["", "Scaling at '10% on' (default solver):", HEADER]
+    lines += [_row(r) for r in result["sizes"]]
+    par = result.get("parallel") or {}
+    if par:
+        lines += [
+            "",
+            (
+                f"{par['processes']} processes x 1 realisation: "
+                + ", ".join(f"{r:,.0f}" for r in par["per_process_steps_per_s"])
+                + f" steps/s; aggregate {par['aggregate_steps_per_s']:,.0f} steps/s"
+            ),
+        ]
+    return "\n".join(lines)

@@ -1,0 +1,243 @@
+"""Command line: ``nwnbook network | simulate | bench``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["main"]
+
+
+def _positive_int(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text}")
+    return value
+
+
+def _nonneg_int(text: str) -> int:
+    value = int(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text}")
+    return value
+
+
+def _positive_float(text: str) -> float:
+    value = float(text)
+    if not (np.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text}")
+    return value
+
+
+def _network_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--nodes", type=_positive_int, default=500, help="nodes (wires), default 500")
+    p.add_argument("--seed", type=_nonneg_int, default=0, help="network seed, default 0")
+    p.add_argument(
+        "--network", type=Path, help="load this network (.npz from --out, or .npy adjacency)"
+    )
+
+
+def _load_network(args):
+    from .network import NanowireNetwork, paper_network
+
+    if args.network is None:
+        return paper_network(args.seed, n_nodes=args.nodes)
+    path = args.network
+    if not path.exists():
+        raise SystemExit(f"nwnbook: --network {path}: no such file")
+    if path.suffix == ".npy":
+        return NanowireNetwork.from_adjacency(np.load(path), source=f"adjacency:{path.name}")
+    return NanowireNetwork.load(path)
+
+
+def _cmd_network(args) -> int:
+    net = _load_network(args)
+    summary = net.summary()
+    if args.out:
+        summary["file"] = str(net.save(args.out))
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        for key, value in summary.items():
+            print(f"{key:12s} {value}")
+    return 0
+
+
+def _cmd_simulate(args) -> int:
+    from .circuit import choose_electrodes
+    from .junction import JunctionParams
+    from .provenance import provenance
+    from .simulate import Record, Simulator, SolverOptions, default_drive
+
+    net = _load_network(args)
+    inputs, ground = choose_electrodes(net.n_nodes, args.inputs, args.electrode_seed)
+    if args.drive is not None:
+        drive = np.load(args.drive)
+        if drive.ndim == 1:
+            drive = np.repeat(drive[:, None], args.inputs, axis=1)
+    else:
+        drive = default_drive(
+            args.steps, args.inputs, args.dt, seed=args.electrode_seed, amplitude=args.amplitude
+        )
+    params = JunctionParams(decay_stops_at_zero=args.decay_stops_at_zero)
+    sim = Simulator(
+        net,
+        inputs,
+        ground,
+        args.dt,
+        params=params,
+        solver=SolverOptions(preconditioner=args.solver),
+    )
+    t0 = time.perf_counter()
+    res = sim.run(
+        drive,
+        substeps=args.substeps,
+        progress=not args.quiet,
+        record=Record(nodes="all", conductance=True, network_conductance=True),
+    )
+    wall = time.perf_counter() - t0
+    parameters = {
+        "network": net.summary(),
+        "inputs": inputs.tolist(),
+        "ground": ground.tolist(),
+        "dt_s": args.dt,
+        "substeps": args.substeps,
+        "drive": str(args.drive or "default_drive"),
+        "amplitude_V": args.amplitude,
+        "electrode_seed": args.electrode_seed,
+        "junction": params.to_dict(),
+        "solver": sim.mode,
+    }
+    info = provenance(parameters, wall_s=wall, refactors=res.refactors)
+    summary = {
+        "steps": int(res.iterations.size),
+        "wall_s": round(wall, 3),
+        "steps_per_s": round(res.iterations.size / wall, 1),
+        "final_on_fraction": float(np.mean(np.abs(sim.lam) >= params.lambda_crit)),
+        "network_conductance_S": [
+            float(res.network_conductance[0]),
+            float(res.network_conductance[-1]),
+        ],
+    }
+    if args.out:
+        np.savez_compressed(
+            args.out,
+            edges=net.edges,
+            node_voltages=res.node_voltages,
+            conductance=res.conductance,
+            network_conductance=res.network_conductance,
+            electrodes=np.concatenate([inputs, ground]),
+            inputs=inputs,
+            ground=ground,
+            electrode_voltages=res.electrode_voltages,
+            dt=np.array(args.dt),
+            iterations=res.iterations,
+            params_json=np.array(json.dumps(info)),
+        )
+        summary["file"] = str(args.out)
+    print(json.dumps(summary, indent=2))
+    return 0
+
+
+def _cmd_bench(args) -> int:
+    from .bench import format_table, run_benchmark
+    from .provenance import provenance
+
+    sizes = tuple(args.sizes)
+    quiet = args.json
+    result = run_benchmark(
+        sizes=sizes,
+        steps=args.steps,
+        seed=args.seed,
+        processes=args.processes,
+        progress=(lambda _msg: None) if quiet else print,
+    )
+    result["provenance"] = provenance({"sizes": sizes, "steps": args.steps, "seed": args.seed})
+    if args.out:
+        Path(args.out).write_text(json.dumps(result, indent=2))
+    if args.json:
+        print(json.dumps(result["records"] + result["sizes"], indent=2))
+    else:
+        print()
+        print(format_table(result))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``nwnbook`` argument parser."""
+    parser = argparse.ArgumentParser(prog="nwnbook", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("network", help="generate (or load) a network and print its statistics")
+    _network_args(p)
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--out", type=Path, help="save the network (.npz)")
+    p.set_defaults(func=_cmd_network)
+
+    p = sub.add_parser("simulate", help="drive a network and save the run (.npz)")
+    _network_args(p)
+    p.add_argument("--steps", type=_positive_int, default=200, help="input values, default 200")
+    p.add_argument("--dt", type=_positive_float, default=0.05, help="time step (s), default 0.05")
+    p.add_argument("--substeps", type=_positive_int, default=1, help="steps per input value")
+    p.add_argument("--inputs", type=_positive_int, default=25, help="input electrodes, default 25")
+    p.add_argument("--electrode-seed", type=_nonneg_int, default=0, help="electrode/drive seed")
+    p.add_argument(
+        "--amplitude",
+        type=_positive_float,
+        default=0.5,
+        help="default drive amplitude (V), default 0.5",
+    )
+    p.add_argument(
+        "--drive",
+        type=Path,
+        help="drive .npy: (steps, inputs) volts, or (steps,) for the same on all",
+    )
+    p.add_argument("--solver", default="auto", choices=["auto", "dense", "dense32", "jacobi"])
+    p.add_argument(
+        "--decay-stops-at-zero",
+        action="store_true",
+        help="stop decaying states at zero instead of the published sgn(lambda)",
+    )
+    p.add_argument("--out", type=Path, help="save the run (.npz)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_cmd_simulate)
+
+    p = sub.add_parser("bench", help="simulator speed against the dense MNA reference")
+    p.add_argument("--sizes", type=_positive_int, nargs="+", default=[250, 500, 1000, 2000, 5000])
+    p.add_argument("--steps", type=_positive_int, default=600, help="timed steps per point")
+    p.add_argument("--seed", type=_nonneg_int, default=0)
+    p.add_argument(
+        "--processes",
+        type=_positive_int,
+        default=2,
+        help="independent realisations run at once for the throughput line",
+    )
+    p.add_argument("--json", action="store_true", help="print the records as JSON")
+    p.add_argument("--out", type=Path, help="also write the full result (JSON)")
+    p.set_defaults(func=_cmd_bench)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the ``nwnbook`` console script."""
+    from threadpoolctl import threadpool_limits
+
+    args = build_parser().parse_args(argv)
+    # One BLAS thread per process (faster for these solves) unless the user set one.
+    limit = None if "OPENBLAS_NUM_THREADS" in os.environ else 1
+    try:
+        with threadpool_limits(limits=limit):
+            return args.func(args)
+    except ValueError as exc:  # bad input: one clear line, no traceback
+        print(f"nwnbook {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

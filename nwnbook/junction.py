@@ -1,0 +1,315 @@
+"""Memristive junction model: the state equation (paper Eq. 1) and tunnelling conductance.
+
+Each nanowire-nanowire junction carries a filament state ``lambda`` (V s, the time
+integral of the over-threshold voltage, called "flux" in the group's code). The
+state grows when the junction voltage exceeds ``v_set``, holds between the two
+thresholds, and decays towards zero below ``v_reset``:
+
+.. math::
+
+    \\dot\\lambda = \\begin{cases}
+        \\eta\\,(|v| - V_{set})\\,\\mathrm{sgn}(v) & |v| > V_{set} \\\\
+        0 & V_{reset} \\le |v| \\le V_{set} \\\\
+        \\eta\\,b\\,(|v| - V_{reset})\\,\\mathrm{sgn}(\\lambda) & |v| < V_{reset}
+    \\end{cases}
+
+integrated with an explicit Euler step of ``dt`` seconds and clipped to
+``[-lambda_max, lambda_max]``. The conductance is Simmons' low-voltage tunnelling
+formula through a gap ``d`` (nm) in series with the filament resistance ``r_on``,
+in parallel with the residual ``r_off`` [Hochstetter et al. 2021]:
+
+.. math::
+
+    d = \\max\\left(0, d_0 \\frac{\\lambda_{crit} - |\\lambda|}{\\lambda_{crit}}\\right),\\quad
+    R_t = \\frac{2}{A}\\,\\frac{d^2}{\\sqrt{\\varphi}}\\,\\frac{e^{C_0 \\varphi^2 d}}{J_1},\\quad
+    g = \\frac{1}{R_t + R_{on}} + \\frac{1}{R_{off}}
+
+The constants are those of the group's public simulator (Xu et al. 2025; Zhu et al.);
+``g`` spans 7.75e-8 S (``lambda = 0``) to 7.76e-5 S (``|lambda| >= lambda_crit``).
+
+The scalar kernels below are compiled with numba and are the single implementation
+used both by the vectorised NumPy functions of this module and by the simulator's
+fused time loop (:mod:`nwnbook.simulate`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numba
+import numpy as np
+
+__all__ = [
+    "JunctionParams",
+    "conductance",
+    "pack_constants",
+    "state_rate",
+    "update_state",
+]
+
+
+@dataclass(frozen=True)
+class JunctionParams:
+    """Constants of the memristive junction model (paper Eq. 1 and the tunnelling conductance).
+
+    Parameters
+    ----------
+    v_set : float
+        Growth threshold ``V_set`` (V). Default 0.01 V.
+    v_reset : float
+        Decay threshold ``V_reset`` (V). Default 0.005 V.
+    boost : float
+        Decay-rate factor ``b`` (dimensionless). Default 10.
+    eta : float
+        Rate prefactor (1/s); multiplies both branches of Eq. 1. Default 1.
+    lambda_crit : float
+        State at which the tunnelling gap closes, ``lambda_crit`` (V s). Default 0.01.
+    lambda_max : float
+        Bound on ``|lambda|`` (V s). Default 0.015.
+    r_on : float
+        Filament (on) resistance ``R_on`` (Ohm). Default 12.9 kOhm (~1/G_0).
+    r_off : float
+        Residual (off) resistance ``R_off`` (Ohm). Default 12.9 MOhm.
+    gap_max : float
+        Tunnelling gap ``d`` at ``lambda = 0`` (nm). Default 5.
+    phi : float
+        Barrier height ``phi`` (V). Default 0.81.
+    c0 : float
+        Simmons exponent constant ``C_0`` (1/(nm V^0.5) in the group's units). Default 10.19.
+    j1 : float
+        Simmons current-density constant ``J_1``. Default 4.71307e-5.
+    area : float
+        Filament tip area constant ``A``. Default 0.17.
+    decay_stops_at_zero : bool
+        ``False`` (default) reproduces the published decay branch: ``sgn(lambda)`` is
+        evaluated before the step, so a decaying state overshoots zero and chatters
+        around it with amplitude up to ``eta * b * v_reset * dt``. ``True`` clamps a
+        decay step that would cross zero to exactly zero (a documented departure).
+    """
+
+    v_set: float = 0.01
+    v_reset: float = 0.005
+    boost: float = 10.0
+    eta: float = 1.0
+    lambda_crit: float = 0.01
+    lambda_max: float = 0.015
+    r_on: float = 12.9e3
+    r_off: float = 12.9e6
+    gap_max: float = 5.0
+    phi: float = 0.81
+    c0: float = 10.19
+    j1: float = 4.71307e-5
+    area: float = 0.17
+    decay_stops_at_zero: bool = False
+
+    def __post_init__(self) -> None:
+        positive = (
+            "v_set",
+            "boost",
+            "eta",
+            "lambda_crit",
+            "lambda_max",
+            "r_on",
+            "r_off",
+            "gap_max",
+            "phi",
+            "c0",
+            "j1",
+            "area",
+        )
+        for name in positive:
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+                raise ValueError(
+                    f"JunctionParams.{name} must be a finite number > 0, got {value!r}"
+                )
+        if not (math.isfinite(self.v_reset) and 0 <= self.v_reset <= self.v_set):
+            raise ValueError(
+                f"JunctionParams.v_reset must lie in [0, v_set={self.v_set}], got {self.v_reset!r}"
+            )
+        if self.lambda_max < self.lambda_crit:
+            raise ValueError(
+                f"JunctionParams.lambda_max must be >= lambda_crit={self.lambda_crit}, "
+                f"got {self.lambda_max!r}"
+            )
+        if self.r_on >= self.r_off:
+            raise ValueError(f"JunctionParams.r_on must be < r_off={self.r_off}, got {self.r_on!r}")
+
+    @property
+    def g_off(self) -> float:
+        """Conductance at ``lambda = 0`` (S)."""
+        return float(conductance(np.zeros(1), self)[0])
+
+    @property
+    def g_on(self) -> float:
+        """Conductance at ``|lambda| >= lambda_crit`` (S): ``1/R_on + 1/R_off``."""
+        return 1.0 / self.r_on + 1.0 / self.r_off
+
+    def to_dict(self) -> dict[str, float | bool]:
+        """Plain dictionary (for JSON provenance)."""
+        return asdict(self)
+
+
+def pack_constants(p: JunctionParams) -> tuple[float, ...]:
+    """Pack the parameters into the flat float tuple the numba kernels take."""
+    tunnel_prefactor = 2.0 / p.area / math.sqrt(p.phi) / p.j1
+    return (
+        p.v_set,
+        p.v_reset,
+        p.boost,
+        p.eta,
+        p.lambda_crit,
+        p.lambda_max,
+        p.r_on,
+        1.0 / p.r_off,
+        p.gap_max,
+        p.c0 * p.phi**2,
+        tunnel_prefactor,
+        1.0 if p.decay_stops_at_zero else 0.0,
+    )
+
+
+@numba.njit(cache=True, inline="always")
+def g_scalar(lam: float, par: tuple) -> float:  # pragma: no cover - compiled
+    """Tunnelling conductance g(lambda) (S) of one junction; ``par`` from ``pack_constants``."""
+    lambda_crit = par[4]
+    d = par[8] * (lambda_crit - abs(lam)) / lambda_crit
+    if d <= 0.0:
+        return 1.0 / par[6] + par[7]
+    r_t = par[10] * d * d * math.exp(par[9] * d)
+    return 1.0 / (r_t + par[6]) + par[7]
+
+
+@numba.njit(cache=True, inline="always")
+def rate_scalar(lam: float, v: float, par: tuple) -> float:  # pragma: no cover - compiled
+    """Right-hand side of Eq. 1, d(lambda)/dt (V), for junction voltage ``v`` (V)."""
+    av = abs(v)
+    if av > par[0]:
+        return par[3] * (av - par[0]) * (1.0 if v > 0.0 else -1.0)
+    if av < par[1]:
+        sgn = 1.0 if lam > 0.0 else (-1.0 if lam < 0.0 else 0.0)
+        return par[3] * par[2] * (av - par[1]) * sgn
+    return 0.0
+
+
+@numba.njit(cache=True, inline="always")
+def step_scalar(lam: float, v: float, dt: float, par: tuple) -> float:  # pragma: no cover
+    """One Euler step of Eq. 1 with clipping to +-lambda_max; optional stop at zero."""
+    new = lam + dt * rate_scalar(lam, v, par)
+    if par[11] != 0.0 and abs(v) < par[1] and new * lam < 0.0:
+        new = 0.0
+    lam_max = par[5]
+    if new > lam_max:
+        return lam_max
+    if new < -lam_max:
+        return -lam_max
+    return new
+
+
+@numba.njit(cache=True)
+def _conductance_array(lam: np.ndarray, par: tuple) -> np.ndarray:  # pragma: no cover
+    out = np.empty_like(lam)
+    for i in range(lam.size):
+        out[i] = g_scalar(lam[i], par)
+    return out
+
+
+@numba.njit(cache=True)
+def _rate_array(lam: np.ndarray, v: np.ndarray, par: tuple) -> np.ndarray:  # pragma: no cover
+    out = np.empty_like(lam)
+    for i in range(lam.size):
+        out[i] = rate_scalar(lam[i], v[i], par)
+    return out
+
+
+@numba.njit(cache=True)
+def _step_array(
+    lam: np.ndarray, v: np.ndarray, dt: float, par: tuple
+) -> np.ndarray:  # pragma: no cover
+    out = np.empty_like(lam)
+    for i in range(lam.size):
+        out[i] = step_scalar(lam[i], v[i], dt, par)
+    return out
+
+
+def _as_float_array(name: str, x: np.ndarray | float) -> np.ndarray:
+    arr = np.ascontiguousarray(np.asarray(x, dtype=np.float64)).ravel()
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite (no NaN or inf)")
+    return arr
+
+
+def conductance(lam: np.ndarray | float, params: JunctionParams | None = None) -> np.ndarray:
+    """Junction conductance g(lambda) (S), the tunnelling formula above.
+
+    Parameters
+    ----------
+    lam : array_like, shape (E,)
+        Junction states (V s).
+    params : JunctionParams, optional
+        Model constants; defaults to :class:`JunctionParams()`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (E,)
+        Conductances (S), between ``1/(R_t(d_max)+R_on) + 1/R_off`` and ``1/R_on + 1/R_off``.
+    """
+    p = params or JunctionParams()
+    arr = _as_float_array("lam", lam)
+    return _conductance_array(arr, pack_constants(p)).reshape(np.shape(lam))
+
+
+def state_rate(
+    lam: np.ndarray | float, v: np.ndarray | float, params: JunctionParams | None = None
+) -> np.ndarray:
+    """Right-hand side of paper Eq. 1, d(lambda)/dt (V) for junction voltages ``v`` (V).
+
+    Parameters
+    ----------
+    lam, v : array_like, shape (E,)
+        Junction states (V s) and junction voltages (V).
+    params : JunctionParams, optional
+    """
+    p = params or JunctionParams()
+    lam_arr, v_arr = _as_float_array("lam", lam), _as_float_array("v", v)
+    if lam_arr.shape != v_arr.shape:
+        raise ValueError(
+            f"lam and v must have the same shape, got {lam_arr.shape} and {v_arr.shape}"
+        )
+    return _rate_array(lam_arr, v_arr, pack_constants(p)).reshape(np.shape(lam))
+
+
+def update_state(
+    lam: np.ndarray | float,
+    v: np.ndarray | float,
+    dt: float,
+    params: JunctionParams | None = None,
+) -> np.ndarray:
+    """One explicit Euler step of paper Eq. 1, clipped to ``[-lambda_max, lambda_max]``.
+
+    ``lambda(t + dt) = clip(lambda(t) + dt * rate(lambda(t), v(t)))``, with the optional
+    stop at zero of :attr:`JunctionParams.decay_stops_at_zero`.
+
+    Parameters
+    ----------
+    lam, v : array_like, shape (E,)
+        Junction states (V s) and junction voltages (V) during the step.
+    dt : float
+        Time step (s), > 0.
+    params : JunctionParams, optional
+
+    Returns
+    -------
+    numpy.ndarray, shape (E,)
+        The new states (V s).
+    """
+    p = params or JunctionParams()
+    if not (np.isfinite(dt) and dt > 0):
+        raise ValueError(f"dt must be a finite number of seconds > 0, got {dt!r}")
+    lam_arr, v_arr = _as_float_array("lam", lam), _as_float_array("v", v)
+    if lam_arr.shape != v_arr.shape:
+        raise ValueError(
+            f"lam and v must have the same shape, got {lam_arr.shape} and {v_arr.shape}"
+        )
+    return _step_array(lam_arr, v_arr, float(dt), pack_constants(p)).reshape(np.shape(lam))

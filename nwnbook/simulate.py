@@ -1,0 +1,583 @@
+"""The time loop: electrode drive -> node voltages, junction states, network conductance.
+
+Each simulated step ``s`` of length ``dt`` (s) does, in this order (as the group's
+reference simulator does):
+
+1. ``g_s = g(lambda_s)`` (tunnelling conductance, :mod:`nwnbook.junction`);
+2. Kirchhoff solve of the node voltages ``V_s`` with the electrodes at the drive's
+   voltages (:mod:`nwnbook.circuit`);
+3. ``lambda_{s+1} = step(lambda_s, V_s[i] - V_s[j], dt)`` (paper Eq. 1).
+
+A drive row (one input value) is held for ``substeps`` simulated steps (virtual nodes
+sample those sub-steps). Only what is asked is recorded, so memory is O(recorded).
+The whole loop runs in one compiled kernel; a closed-loop run calls it once per input
+value and asks a feedback function for the next electrode voltages (it sees only the
+recorded readout, never a true signal).
+
+The solver reuses an explicit inverse of ``L_ff`` at a recent set of conductances as
+the PCG preconditioner and refreshes it by a rent-or-buy rule on the iteration counts
+(``SolverOptions.refactor_cost``), so most steps cost a few sparse and dense
+mat-vecs; ``g`` is re-evaluated only for junctions whose state changed.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numba
+import numpy as np
+
+from .circuit import PRECONDITIONERS, check_electrodes, dense_preconditioner, pcg_solve
+from .junction import JunctionParams, g_scalar, pack_constants, step_scalar
+from .network import NanowireNetwork
+
+__all__ = ["Record", "SimulationResult", "Simulator", "SolverOptions", "default_drive", "simulate"]
+
+_DENSE_MAX_FREE = 2500
+
+
+@dataclass(frozen=True)
+class SolverOptions:
+    """Options of the Kirchhoff solver used by the time loop.
+
+    Parameters
+    ----------
+    preconditioner : {"auto", "dense", "dense32", "jacobi"}
+        ``dense``: inverse of a recent ``L_ff`` (float64); ``dense32``: the same stored in
+        float32 (half the memory traffic, PCG still in float64); ``jacobi``: diagonal.
+        ``auto`` picks ``dense`` up to 2,500 free nodes, ``jacobi`` above.
+    vtol : float
+        Stop when the estimated voltage error is at most ``vtol`` times the largest
+        electrode voltage magnitude (default 1e-12).
+    refactor_cost : float or None
+        Cost of refreshing the dense preconditioner, in PCG iterations. The loop refreshes
+        it once the iterations beyond two per solve, summed since the last refresh,
+        reach this cost (a rent-or-buy rule that depends only on iteration counts, so a
+        run is deterministic). ``None`` (default): ``n_free / 2`` (a refresh of 474 free
+        nodes costs ~4.5 ms, an iteration ~37 us; the factor 2 was best in a sweep).
+    max_iter : int
+        PCG iteration cap per solve; a step that hits it is redone after a refresh
+        (dense) or reported as an error (Jacobi).
+    """
+
+    preconditioner: str = "auto"
+    vtol: float = 1e-12
+    refactor_cost: float | None = None
+    max_iter: int = 2000
+
+    def __post_init__(self) -> None:
+        if self.preconditioner not in ("auto", "dense", "dense32", "jacobi"):
+            raise ValueError(
+                "SolverOptions.preconditioner must be one of auto, dense, dense32, jacobi; "
+                f"got {self.preconditioner!r}"
+            )
+        if not (0 < self.vtol < 1e-3):
+            raise ValueError(f"SolverOptions.vtol must lie in (0, 1e-3), got {self.vtol!r}")
+        if self.refactor_cost is not None and not (self.refactor_cost >= 1):
+            raise ValueError(
+                f"SolverOptions.refactor_cost must be None or >= 1, got {self.refactor_cost!r}"
+            )
+        if self.max_iter < 1:
+            raise ValueError(f"SolverOptions.max_iter must be >= 1, got {self.max_iter!r}")
+
+    def refresh_cost(self, n_free: int) -> float:
+        """The refresh cost (PCG iterations) used for ``n_free`` free nodes."""
+        return self.refactor_cost if self.refactor_cost is not None else max(8.0, n_free / 2)
+
+    def resolve(self, n_free: int) -> str:
+        """The preconditioner actually used for ``n_free`` free nodes."""
+        if self.preconditioner != "auto":
+            return self.preconditioner
+        return "dense" if n_free <= _DENSE_MAX_FREE else "jacobi"
+
+
+@dataclass(frozen=True)
+class Record:
+    """What the time loop records at every simulated step.
+
+    Parameters
+    ----------
+    nodes : "all", None, or sequence of int
+        Node voltages to keep (``"all"``: every node; ``None``: none).
+    conductance : bool
+        Junction conductances ``g_s`` used to solve step ``s`` (S x E).
+    junction_state : bool
+        Junction states ``lambda_{s+1}`` after step ``s`` (S x E).
+    network_conductance : bool
+        Two-terminal conductance (S) between the input electrodes tied together and the
+        ground, from ``g_s`` (one extra solve per step). For identical input voltages
+        it equals input current / input voltage, the paper's Fig. 2 quantity.
+    """
+
+    nodes: str | tuple[int, ...] | None = "all"
+    conductance: bool = False
+    junction_state: bool = False
+    network_conductance: bool = False
+
+
+@dataclass
+class SimulationResult:
+    """Recorded output of a run (rows = simulated steps).
+
+    Attributes
+    ----------
+    dt : float
+        Time step (s).
+    recorded_nodes : numpy.ndarray, shape (R,)
+    node_voltages : numpy.ndarray, shape (S, R)
+        Voltages (V) of ``recorded_nodes``.
+    electrode_voltages : numpy.ndarray, shape (S, K)
+        Input electrode voltages (V) of each step.
+    conductance, junction_state : numpy.ndarray, shape (S, E) or (0, E)
+    network_conductance : numpy.ndarray, shape (S,) or (0,)
+    iterations : numpy.ndarray, shape (S,)
+        PCG iterations of the main solve of each step.
+    refactors : int
+        Preconditioner refreshes during the run.
+    """
+
+    dt: float
+    recorded_nodes: np.ndarray
+    node_voltages: np.ndarray
+    electrode_voltages: np.ndarray
+    conductance: np.ndarray
+    junction_state: np.ndarray
+    network_conductance: np.ndarray
+    iterations: np.ndarray
+    refactors: int = 0
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def time(self) -> np.ndarray:
+        """Time (s) at the start of each recorded step, shape (S,)."""
+        return self.dt * np.arange(self.iterations.shape[0])
+
+
+def default_drive(
+    n_steps: int, n_inputs: int, dt: float, seed: int = 0, amplitude: float = 0.5
+) -> np.ndarray:
+    """The default drive of ``nwnbook simulate``: seeded sinusoids, one per input electrode.
+
+    Electrode ``j`` gets ``amplitude * sin(2 pi f_j t + phi_j)`` (V) with ``f_j`` ~
+    U(0.1, 1) Hz and ``phi_j`` ~ U(0, 2 pi): a mixture that switches junctions on and off.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_steps, n_inputs)
+    """
+    rng = np.random.default_rng(seed)
+    freq = rng.uniform(0.1, 1.0, size=n_inputs)
+    phase = rng.uniform(0.0, 2 * math.pi, size=n_inputs)
+    t = dt * np.arange(n_steps)[:, None]
+    return amplitude * np.sin(2 * math.pi * freq * t + phase)
+
+
+def _check_dt(dt: float) -> float:
+    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
+        raise ValueError(f"dt must be a finite number of seconds > 0, got {dt!r}")
+    return float(dt)
+
+
+class Simulator:
+    """A nanowire network with electrodes, its junction state and its solver state.
+
+    Parameters
+    ----------
+    network : NanowireNetwork
+    inputs : sequence of int
+        Input electrode nodes (K); each gets its own voltage from the drive.
+    ground : sequence of int
+        Grounded nodes (0 V).
+    dt : float
+        Simulated time step (s).
+    params : JunctionParams, optional
+    solver : SolverOptions, optional
+    lambda0 : numpy.ndarray, optional, shape (E,)
+        Initial junction states (V s); default 0 (all off).
+    """
+
+    def __init__(
+        self,
+        network: NanowireNetwork,
+        inputs,
+        ground,
+        dt: float,
+        params: JunctionParams | None = None,
+        solver: SolverOptions | None = None,
+        lambda0: np.ndarray | None = None,
+    ) -> None:
+        self.network = network
+        self.params = params or JunctionParams()
+        self.solver = solver or SolverOptions()
+        self.dt = _check_dt(dt)
+        self.inputs, self.ground = check_electrodes(network.n_nodes, inputs, ground)
+        n = network.n_nodes
+        self.electrodes = np.concatenate([self.inputs, self.ground])
+        is_free = np.ones(n, dtype=bool)
+        is_free[self.electrodes] = False
+        self.free = np.flatnonzero(is_free)
+        pos = -np.ones(n, dtype=np.int64)
+        pos[self.free] = np.arange(self.free.size)
+        self._ea = np.ascontiguousarray(network.edges[:, 0])
+        self._eb = np.ascontiguousarray(network.edges[:, 1])
+        self._fa, self._fb = pos[self._ea], pos[self._eb]
+        self._par = pack_constants(self.params)
+        self.mode = self.solver.resolve(self.free.size)
+        e = network.n_edges
+        if lambda0 is None:
+            self.lam = np.zeros(e)
+        else:
+            lam = np.array(lambda0, dtype=np.float64)
+            if lam.shape != (e,) or not np.all(np.isfinite(lam)):
+                raise ValueError(f"lambda0 must be a finite array of shape ({e},)")
+            self.lam = np.clip(lam, -self.params.lambda_max, self.params.lambda_max)
+        self.g = _conductances(self.lam, self._par)
+        self.v = np.zeros(n)
+        self.v_probe = np.zeros(n)
+        self._work = np.zeros((6, self.free.size))
+        self._r32 = np.zeros(self.free.size, dtype=np.float32)
+        self._refresh_cost = self.solver.refresh_cost(self.free.size)
+        self._excess = np.zeros(1)
+        self._precond = np.zeros((0, 0))
+        self.refactors = 0
+        self.steps_done = 0
+
+    # ------------------------------------------------------------------ solver
+    def _refresh_preconditioner(self) -> None:
+        if self.mode == "jacobi":
+            return
+        dtype = np.float32 if self.mode == "dense32" else np.float64
+        self._precond = dense_preconditioner(
+            self.g, self.network.edges, self.network.n_nodes, self.free, dtype=dtype
+        )
+        self._excess[0] = 0.0
+        self.refactors += 1
+
+    # ------------------------------------------------------------------ running
+    def run(
+        self,
+        drive: np.ndarray,
+        substeps: int = 1,
+        record: Record | None = None,
+        progress: bool = False,
+        chunk: int = 200,
+    ) -> SimulationResult:
+        """Advance through ``drive`` (open loop).
+
+        Parameters
+        ----------
+        drive : numpy.ndarray, shape (S_in, K)
+            Input electrode voltages (V) per input value, finite.
+        substeps : int
+            Simulated steps per input value (>= 1); the run records ``S_in * substeps`` rows.
+        record : Record, optional
+            Default: all node voltages.
+        progress : bool
+            Show a tqdm progress bar.
+        chunk : int
+            Input values per compiled call (granularity of the progress bar).
+        """
+        drive = self._check_drive(drive)
+        substeps = _check_substeps(substeps)
+        rec = _Recorder(self, record or Record(), drive.shape[0] * substeps)
+        bar = _progress(drive.shape[0], progress)
+        for start in range(0, drive.shape[0], chunk):
+            block = drive[start : start + chunk]
+            self._advance(block, substeps, rec)
+            bar.update(block.shape[0])
+        bar.close()
+        return rec.result(drive, substeps)
+
+    def run_closed_loop(
+        self,
+        first: np.ndarray,
+        n_inputs: int,
+        feedback: Callable[[int, np.ndarray], np.ndarray],
+        substeps: int = 1,
+        record: Record | None = None,
+        progress: bool = False,
+    ) -> SimulationResult:
+        """Advance ``n_inputs`` input values, each chosen from the previous readout.
+
+        Parameters
+        ----------
+        first : numpy.ndarray, shape (K,)
+            Electrode voltages (V) of the first input value.
+        n_inputs : int
+            Input values to run.
+        feedback : callable
+            ``feedback(k, readout) -> voltages (K,)`` where ``readout`` is the recorded
+            node voltages of input value ``k``, shape (substeps, R); the result drives
+            input value ``k + 1``.
+        substeps, record, progress
+            As in :meth:`run`.
+        """
+        n_inputs = _check_substeps(n_inputs, "n_inputs")
+        substeps = _check_substeps(substeps)
+        volts = self._check_drive(np.asarray(first, dtype=np.float64)[None, :])
+        rec = _Recorder(self, record or Record(), n_inputs * substeps)
+        drive = np.empty((n_inputs, self.inputs.size))
+        bar = _progress(n_inputs, progress)
+        for k in range(n_inputs):
+            drive[k] = volts[0]
+            self._advance(volts, substeps, rec)
+            bar.update(1)
+            if k + 1 < n_inputs:
+                readout = rec.node_voltages[rec.row - substeps : rec.row]
+                volts = self._check_drive(
+                    np.asarray(feedback(k, readout), dtype=np.float64)[None, :]
+                )
+        bar.close()
+        return rec.result(drive, substeps)
+
+    def _check_drive(self, drive: np.ndarray) -> np.ndarray:
+        d = np.asarray(drive, dtype=np.float64)
+        k = self.inputs.size
+        if d.ndim != 2 or d.shape[1] != k or d.shape[0] == 0:
+            raise ValueError(f"drive must have shape (steps, {k}) for {k} inputs, got {d.shape}")
+        if not np.all(np.isfinite(d)):
+            bad = np.argwhere(~np.isfinite(d))[0]
+            raise ValueError(f"drive must be finite; found {d[tuple(bad)]} at step {bad[0]}")
+        return np.ascontiguousarray(d)
+
+    def _advance(self, drive: np.ndarray, substeps: int, rec: _Recorder) -> None:
+        total = drive.shape[0] * substeps
+        s = 0
+        stuck_at = -1
+        if self.mode != "jacobi" and self._precond.shape[0] == 0:
+            self._refresh_preconditioner()
+        while s < total:
+            done, status = _run_steps(
+                drive,
+                substeps,
+                s,
+                self.dt,
+                self._par,
+                self.v,
+                self.v_probe,
+                self.lam,
+                self.g,
+                self._ea,
+                self._eb,
+                self._fa,
+                self._fb,
+                self.free,
+                self.inputs,
+                self.ground,
+                PRECONDITIONERS[self.mode],
+                self._precond,
+                self._r32,
+                self.solver.vtol,
+                self.solver.max_iter,
+                self._refresh_cost,
+                self._excess,
+                self._work,
+                rec.row,
+                rec.nodes,
+                rec.node_voltages,
+                rec.conductance,
+                rec.junction_state,
+                rec.network_conductance,
+                rec.iterations,
+                rec.want_probe,
+            )
+            rec.row += done - s
+            self.steps_done += done - s
+            s = done
+            if status == _NOT_CONVERGED and (self.mode == "jacobi" or stuck_at == s):
+                raise RuntimeError(
+                    f"PCG ({self.mode}) did not converge in {self.solver.max_iter} iterations "
+                    f"at step {self.steps_done}; raise SolverOptions.max_iter"
+                )
+            stuck_at = s if status == _NOT_CONVERGED else -1
+            if status != _DONE:
+                self._refresh_preconditioner()
+
+
+_DONE, _REFACTOR, _NOT_CONVERGED = 0, 1, 2
+
+
+def _check_substeps(n: int, name: str = "substeps") -> int:
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+        raise ValueError(f"{name} must be an integer >= 1, got {n!r}")
+    return int(n)
+
+
+def _progress(total: int, enabled: bool):
+    from tqdm.auto import tqdm
+
+    return tqdm(total=total, disable=not enabled, desc="simulate", unit="input", leave=False)
+
+
+class _Recorder:
+    """Preallocated record arrays for a run of ``rows`` simulated steps."""
+
+    def __init__(self, sim: Simulator, record: Record, rows: int) -> None:
+        n, e = sim.network.n_nodes, sim.network.n_edges
+        if record.nodes is None:
+            nodes = np.zeros(0, dtype=np.int64)
+        elif isinstance(record.nodes, str):
+            if record.nodes != "all":
+                raise ValueError(
+                    f"Record.nodes must be 'all', None or node indices, got {record.nodes!r}"
+                )
+            nodes = np.arange(n, dtype=np.int64)
+        else:
+            nodes = np.asarray(record.nodes, dtype=np.int64)
+            if nodes.ndim != 1 or (nodes.size and (nodes.min() < 0 or nodes.max() >= n)):
+                raise ValueError(f"Record.nodes must be node indices in [0, {n - 1}]")
+        self.sim = sim
+        self.nodes = nodes
+        self.row = 0
+        self.node_voltages = np.zeros((rows, nodes.size))
+        self.conductance = np.zeros((rows if record.conductance else 0, e))
+        self.junction_state = np.zeros((rows if record.junction_state else 0, e))
+        self.network_conductance = np.zeros(rows if record.network_conductance else 0)
+        self.want_probe = bool(record.network_conductance)
+        self.iterations = np.zeros(rows, dtype=np.int64)
+
+    def result(self, drive: np.ndarray, substeps: int) -> SimulationResult:
+        return SimulationResult(
+            dt=self.sim.dt,
+            recorded_nodes=self.nodes,
+            node_voltages=self.node_voltages,
+            electrode_voltages=np.repeat(drive, substeps, axis=0),
+            conductance=self.conductance,
+            junction_state=self.junction_state,
+            network_conductance=self.network_conductance,
+            iterations=self.iterations,
+            refactors=self.sim.refactors,
+        )
+
+
+@numba.njit(cache=True)
+def _conductances(lam, par):  # pragma: no cover - compiled
+    out = np.empty_like(lam)
+    for k in range(lam.size):
+        out[k] = g_scalar(lam[k], par)
+    return out
+
+
+@numba.njit(cache=True)
+def _run_steps(
+    drive,
+    substeps,
+    s0,
+    dt,
+    par,
+    v,
+    v_probe,
+    lam,
+    g,
+    ea,
+    eb,
+    fa,
+    fb,
+    free_idx,
+    inputs,
+    ground,
+    apply_pc,
+    precond,
+    r32,
+    vtol,
+    max_iter,
+    refresh_cost,
+    excess,
+    work,
+    row0,
+    rec_nodes,
+    rec_v,
+    rec_g,
+    rec_lam,
+    rec_gnet,
+    rec_iter,
+    want_probe,
+):  # pragma: no cover - compiled
+    """Simulated steps ``s0 ..`` of ``drive`` (held ``substeps`` each); returns (next step, status).
+
+    Stops early with status 1 once the iterations beyond two per step, summed in
+    ``excess[0]`` since the last refresh, reach ``refresh_cost`` (dense preconditioner
+    only), and with status 2, before touching the state, when a solve hits ``max_iter``.
+    """
+    total = drive.shape[0] * substeps
+    dense = precond.shape[0] > 0
+    n_in = inputs.size
+    for s in range(s0, total):
+        row = row0 + s - s0
+        volts = drive[s // substeps]
+        scale = 0.0
+        for k in range(n_in):
+            v[inputs[k]] = volts[k]
+            if abs(volts[k]) > scale:
+                scale = abs(volts[k])
+        for k in range(ground.size):
+            v[ground[k]] = 0.0
+        its = pcg_solve(
+            v, g, ea, eb, fa, fb, free_idx, apply_pc, precond, vtol * scale, max_iter, work, r32
+        )
+        if its < 0:
+            return s, 2
+        if want_probe:
+            for k in range(n_in):
+                v_probe[inputs[k]] = 1.0
+            for k in range(ground.size):
+                v_probe[ground[k]] = 0.0
+            pits = pcg_solve(
+                v_probe, g, ea, eb, fa, fb, free_idx, apply_pc, precond, vtol, max_iter, work, r32
+            )
+            if pits < 0:
+                return s, 2
+            current = 0.0
+            for k in range(g.size):
+                current += (
+                    g[k] * (v_probe[ea[k]] - v_probe[eb[k]]) * _ground_sign(ea[k], eb[k], ground)
+                )
+            rec_gnet[row] = current
+        rec_iter[row] = its
+        for k in range(rec_nodes.size):
+            rec_v[row, k] = v[rec_nodes[k]]
+        if rec_g.shape[0] > 0:
+            rec_g[row, :] = g
+        for k in range(g.size):
+            old = lam[k]
+            new = step_scalar(old, v[ea[k]] - v[eb[k]], dt, par)
+            if new != old:
+                lam[k] = new
+                g[k] = g_scalar(new, par)
+        if rec_lam.shape[0] > 0:
+            rec_lam[row, :] = lam
+        if dense and its > 2:
+            excess[0] += its - 2
+            if excess[0] >= refresh_cost:
+                return s + 1, 1
+    return total, 0
+
+
+@numba.njit(cache=True, inline="always")
+def _ground_sign(a, b, ground):  # pragma: no cover - compiled
+    """+1 if edge (a, b) ends at a ground node b, -1 if it starts at one, else 0."""
+    for k in range(ground.size):
+        if b == ground[k]:
+            return 1.0
+        if a == ground[k]:
+            return -1.0
+    return 0.0
+
+
+def simulate(
+    network: NanowireNetwork,
+    drive: np.ndarray,
+    inputs,
+    ground,
+    dt: float,
+    substeps: int = 1,
+    params: JunctionParams | None = None,
+    solver: SolverOptions | None = None,
+    record: Record | None = None,
+    progress: bool = False,
+) -> SimulationResult:
+    """Run ``drive`` (S_in, K) on a fresh network (all junctions off); see :class:`Simulator`."""
+    sim = Simulator(network, inputs, ground, dt, params=params, solver=solver)
+    return sim.run(drive, substeps=substeps, record=record, progress=progress)

@@ -1,0 +1,135 @@
+"""Kirchhoff solve: the compiled PCG against the dense MNA reference, and KCL itself."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from nwnbook.circuit import (
+    PRECONDITIONERS,
+    check_electrodes,
+    choose_electrodes,
+    dense_preconditioner,
+    kcl_residual,
+    pcg_solve,
+    solve_mna_dense,
+)
+from nwnbook.junction import conductance
+
+
+def _setup(net, seed=0):
+    rng = np.random.default_rng(seed)
+    inputs, ground = choose_electrodes(net.n_nodes, 5, seed)
+    g = conductance(rng.uniform(-0.015, 0.015, net.n_edges))
+    volts = rng.uniform(-1, 1, inputs.size)
+    free = np.setdiff1d(np.arange(net.n_nodes), np.concatenate([inputs, ground]))
+    return inputs, ground, g, volts, free
+
+
+def _pcg(net, inputs, ground, g, volts, free, mode, precond_g=None):
+    n = net.n_nodes
+    pos = -np.ones(n, dtype=np.int64)
+    pos[free] = np.arange(free.size)
+    ea, eb = net.edges[:, 0].copy(), net.edges[:, 1].copy()
+    v = np.zeros(n)
+    v[inputs] = volts
+    if mode == "jacobi":
+        precond = np.zeros((0, 0))
+    else:
+        dtype = np.float32 if mode == "dense32" else np.float64
+        precond = dense_preconditioner(
+            g if precond_g is None else precond_g, net.edges, n, free, dtype=dtype
+        )
+    its = pcg_solve(
+        v,
+        g,
+        ea,
+        eb,
+        pos[ea],
+        pos[eb],
+        free,
+        PRECONDITIONERS[mode],
+        precond,
+        1e-13,
+        5000,
+        np.zeros((6, free.size)),
+        np.zeros(free.size, np.float32),
+    )
+    return v, its
+
+
+@pytest.mark.parametrize("mode", ["dense", "dense32", "jacobi"])
+def test_pcg_matches_dense_mna_reference(small_network, mode):
+    inputs, ground, g, volts, free = _setup(small_network)
+    v, its = _pcg(small_network, inputs, ground, g, volts, free, mode)
+    ref = solve_mna_dense(
+        g,
+        small_network.edges,
+        small_network.n_nodes,
+        np.concatenate([inputs, ground]),
+        np.concatenate([volts, [0.0]]),
+    )
+    assert its >= 0
+    assert np.max(np.abs(v - ref)) <= 1e-10 * np.max(np.abs(volts))
+
+
+def test_pcg_with_a_stale_preconditioner_still_converges(small_network):
+    inputs, ground, g, volts, free = _setup(small_network)
+    stale = conductance(np.random.default_rng(7).uniform(-0.015, 0.015, small_network.n_edges))
+    v, its = _pcg(small_network, inputs, ground, g, volts, free, "dense", precond_g=stale)
+    ref = solve_mna_dense(
+        g,
+        small_network.edges,
+        small_network.n_nodes,
+        np.concatenate([inputs, ground]),
+        np.concatenate([volts, [0.0]]),
+    )
+    assert its > 1
+    assert np.max(np.abs(v - ref)) <= 1e-10
+
+
+def test_kirchhoff_current_law_holds_at_free_nodes(paper_size_network):
+    net = paper_size_network
+    inputs, ground, g, volts, free = _setup(net, seed=1)
+    v, _ = _pcg(net, inputs, ground, g, volts, free, "dense")
+    residual = kcl_residual(v, g, net.edges, free)
+    input_current = np.abs(kcl_residual(v, g, net.edges, inputs)).sum()
+    assert np.max(np.abs(residual)) <= 1e-9 * input_current
+
+
+def test_free_voltages_lie_within_the_electrode_range(small_network):
+    inputs, ground, g, volts, free = _setup(small_network, seed=2)
+    v, _ = _pcg(small_network, inputs, ground, g, volts, free, "dense")
+    low, high = min(volts.min(), 0.0), max(volts.max(), 0.0)
+    assert np.all(v[free] >= low - 1e-12) and np.all(v[free] <= high + 1e-12)
+
+
+def test_electrode_currents_sum_to_zero(small_network):
+    inputs, ground, g, volts, free = _setup(small_network, seed=3)
+    v, _ = _pcg(small_network, inputs, ground, g, volts, free, "dense")
+    electrodes = np.concatenate([inputs, ground])
+    currents = kcl_residual(v, g, small_network.edges, electrodes)
+    assert abs(currents.sum()) <= 1e-12 * np.abs(currents).sum()
+
+
+def test_choose_electrodes_is_seeded_and_disjoint():
+    a = choose_electrodes(100, 25, 4)
+    b = choose_electrodes(100, 25, 4)
+    np.testing.assert_array_equal(a[0], b[0])
+    assert not set(a[0]) & set(a[1])
+
+
+@pytest.mark.parametrize(
+    ("inputs", "ground", "message"),
+    [
+        ([0, 1], [1], "ground must not be among the inputs"),
+        ([0, 0], [2], "inputs must not repeat"),
+        ([0, 99], [2], r"inputs must lie in \[0, 9\]"),
+        ([], [2], "inputs must be a non-empty"),
+        ([0, 1], [-1], "ground must lie"),
+        (list(range(9)), [9], "free node"),
+    ],
+)
+def test_bad_electrodes_are_refused_by_name(inputs, ground, message):
+    with pytest.raises(ValueError, match=message):
+        check_electrodes(10, inputs, ground)

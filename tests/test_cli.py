@@ -1,0 +1,61 @@
+"""The ``nwnbook`` command line."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+from nwnbook.circuit import kcl_residual
+from nwnbook.cli import main
+
+
+def test_network_prints_json_statistics(capsys, tmp_path):
+    assert (
+        main(
+            ["network", "--nodes", "60", "--seed", "1", "--json", "--out", str(tmp_path / "n.npz")]
+        )
+        == 0
+    )
+    info = json.loads(capsys.readouterr().out)
+    assert info["nodes"] == 60 and info["seed"] == 1
+    assert {"edges", "degree_mean", "degree_sd", "degree_min", "degree_max"} <= set(info)
+    assert (tmp_path / "n.npz").exists()
+
+
+def test_simulate_writes_a_file_that_rechecks_kirchhoff(tmp_path, capsys):
+    out = tmp_path / "run.npz"
+    assert (
+        main(
+            [
+                "simulate",
+                "--nodes",
+                "60",
+                "--seed",
+                "1",
+                "--steps",
+                "30",
+                "--inputs",
+                "5",
+                "--out",
+                str(out),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
+    capsys.readouterr()
+    with np.load(out) as f:
+        assert f["node_voltages"].shape == (30, 60)
+        assert f["conductance"].shape == (30, f["edges"].shape[0])
+        assert f["electrode_voltages"].shape == (30, 5)
+        free = np.setdiff1d(np.arange(60), f["electrodes"])
+        residual = kcl_residual(f["node_voltages"], f["conductance"], f["edges"], free)
+        assert np.abs(residual).max() < 1e-12
+        params = json.loads(str(f["params_json"]))
+        assert params["parameters"]["dt_s"] == 0.05 and "git_commit" in params
+
+
+def test_bad_arguments_exit_with_a_clear_message(capsys):
+    assert main(["simulate", "--nodes", "60", "--inputs", "70", "--quiet"]) == 2
+    assert "n_inputs + n_ground must be < n_nodes=60" in capsys.readouterr().err

@@ -1,0 +1,174 @@
+"""The time loop: invariants, switching under drive, decay, determinism, closed loop, bad input."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from nwnbook.circuit import choose_electrodes, kcl_residual, solve_mna_dense
+from nwnbook.junction import JunctionParams, conductance, update_state
+from nwnbook.simulate import Record, Simulator, SolverOptions, default_drive, simulate
+
+DT = 0.05
+
+
+def _sim(net, seed=0, n_inputs=5, **kw):
+    inputs, ground = choose_electrodes(net.n_nodes, n_inputs, seed)
+    return Simulator(net, inputs, ground, DT, **kw)
+
+
+def _free(sim):
+    return sim.free
+
+
+@pytest.mark.parametrize("mode", ["dense", "dense32", "jacobi"])
+def test_every_step_satisfies_kirchhoff_and_stays_in_range(small_network, mode):
+    sim = _sim(small_network, solver=SolverOptions(preconditioner=mode))
+    drive = default_drive(150, 5, DT, seed=1, amplitude=0.5)
+    res = sim.run(drive, record=Record(conductance=True))
+    residual = kcl_residual(res.node_voltages, res.conductance, small_network.edges, sim.free)
+    currents = kcl_residual(res.node_voltages, res.conductance, small_network.edges, sim.inputs)
+    assert np.all(np.abs(residual).max(axis=1) <= 1e-9 * np.abs(currents).sum(axis=1))
+    low = np.minimum(drive.min(axis=1), 0.0)[:, None] - 1e-12
+    high = np.maximum(drive.max(axis=1), 0.0)[:, None] + 1e-12
+    assert np.all((res.node_voltages >= low) & (res.node_voltages <= high))
+
+
+def test_one_step_matches_the_reference_loop(paper_size_network):
+    net = paper_size_network
+    sim = _sim(net, n_inputs=25)
+    drive = default_drive(60, 25, DT, seed=2, amplitude=0.3)
+    sim.run(drive[:50], record=Record(nodes=None))
+    lam = sim.lam.copy()
+    res = sim.run(drive[50:51])
+    electrodes = np.concatenate([sim.inputs, sim.ground])
+    ref = solve_mna_dense(
+        conductance(lam), net.edges, net.n_nodes, electrodes, np.concatenate([drive[50], [0.0]])
+    )
+    assert np.max(np.abs(res.node_voltages[0] - ref)) <= 1e-9 * np.max(np.abs(ref))
+    expected_lam = update_state(lam, ref[net.edges[:, 0]] - ref[net.edges[:, 1]], DT)
+    np.testing.assert_allclose(sim.lam, expected_lam, atol=1e-12)
+
+
+def test_conductance_recorded_at_step_s_is_the_one_used_to_solve_it(small_network):
+    sim = _sim(small_network)
+    res = sim.run(
+        default_drive(20, 5, DT, seed=3), record=Record(conductance=True, junction_state=True)
+    )
+    np.testing.assert_allclose(res.conductance[0], conductance(np.zeros(small_network.n_edges)))
+    np.testing.assert_allclose(res.conductance[1:], conductance(res.junction_state[:-1]))
+
+
+def test_dc_drive_switches_junctions_on_and_conductance_rises(small_network):
+    sim = _sim(small_network, n_inputs=1)
+    res = sim.run(np.full((200, 1), 1.0), record=Record(nodes=None, network_conductance=True))
+    g_net = res.network_conductance
+    assert g_net[-1] > 100 * g_net[0]
+    assert np.all(np.diff(g_net) >= -1e-12 * g_net[1:])
+
+
+def test_conductance_decays_to_the_off_value_after_the_drive_stops(small_network):
+    sim = _sim(small_network, n_inputs=1)
+    sim.run(np.full((200, 1), 1.0), record=Record(nodes=None))
+    on_g = sim.g.copy()
+    res = sim.run(np.full((200, 1), 1e-3), record=Record(nodes=None, network_conductance=True))
+    g_off = JunctionParams().g_off
+    assert on_g.max() > 100 * g_off
+    np.testing.assert_allclose(sim.g, g_off, rtol=1e-6)
+    assert res.network_conductance[-1] < res.network_conductance[0] / 100
+
+
+def test_network_conductance_equals_current_over_voltage_for_identical_inputs(small_network):
+    sim = _sim(small_network)
+    res = sim.run(np.full((30, 5), 0.4), record=Record(conductance=True, network_conductance=True))
+    currents = kcl_residual(res.node_voltages, res.conductance, small_network.edges, sim.inputs)
+    np.testing.assert_allclose(res.network_conductance, currents.sum(axis=1) / 0.4, rtol=1e-8)
+
+
+def test_same_seed_gives_the_same_run(small_network):
+    drive = default_drive(80, 5, DT, seed=4)
+    a = _sim(small_network).run(drive).node_voltages
+    b = _sim(small_network).run(drive).node_voltages
+    np.testing.assert_array_equal(a, b)
+
+
+def test_chunking_does_not_change_the_run(small_network):
+    drive = default_drive(80, 5, DT, seed=5)
+    a = _sim(small_network).run(drive, chunk=7).node_voltages
+    b = _sim(small_network).run(drive, chunk=80).node_voltages
+    np.testing.assert_array_equal(a, b)
+
+
+def test_substeps_hold_each_input_value(small_network):
+    drive = default_drive(10, 5, DT, seed=6)
+    held = _sim(small_network).run(drive, substeps=4)
+    expanded = _sim(small_network).run(np.repeat(drive, 4, axis=0))
+    np.testing.assert_array_equal(held.node_voltages, expanded.node_voltages)
+    assert held.node_voltages.shape == (40, small_network.n_nodes)
+
+
+def test_recording_only_chosen_nodes(small_network):
+    res = _sim(small_network).run(default_drive(10, 5, DT), record=Record(nodes=(3, 7)))
+    full = _sim(small_network).run(default_drive(10, 5, DT))
+    np.testing.assert_array_equal(res.node_voltages, full.node_voltages[:, [3, 7]])
+    assert res.conductance.shape[0] == 0 and res.junction_state.shape[0] == 0
+
+
+def test_closed_loop_sees_only_the_readout_and_matches_the_same_open_loop_drive(small_network):
+    seen = []
+
+    def feedback(k, readout):
+        seen.append(readout.copy())
+        return np.full(5, 0.2 + 0.5 * np.tanh(readout[-1, 0]))
+
+    closed = _sim(small_network).run_closed_loop(
+        np.full(5, 0.3), 12, feedback, substeps=2, record=Record(nodes=(0, 1))
+    )
+    assert len(seen) == 11 and seen[0].shape == (2, 2)
+    open_loop = _sim(small_network).run(
+        closed.electrode_voltages[::2], substeps=2, record=Record(nodes=(0, 1))
+    )
+    np.testing.assert_array_equal(closed.node_voltages, open_loop.node_voltages)
+
+
+def test_simulate_wrapper_equals_simulator(small_network):
+    inputs, ground = choose_electrodes(small_network.n_nodes, 5, 0)
+    drive = default_drive(10, 5, DT)
+    a = simulate(small_network, drive, inputs, ground, DT).node_voltages
+    np.testing.assert_array_equal(a, _sim(small_network).run(drive).node_voltages)
+
+
+@pytest.mark.parametrize(
+    ("drive", "message"),
+    [
+        (np.full((5, 4), 0.1), r"drive must have shape \(steps, 5\)"),
+        (np.array([[0.1, np.nan, 0, 0, 0]]), "drive must be finite"),
+        (np.full((5, 5), np.inf), "drive must be finite"),
+        (np.zeros((0, 5)), "drive must have shape"),
+    ],
+)
+def test_bad_drives_are_refused(small_network, drive, message):
+    with pytest.raises(ValueError, match=message):
+        _sim(small_network).run(drive)
+
+
+@pytest.mark.parametrize("dt", [0.0, -0.1, float("nan"), float("inf")])
+def test_bad_time_steps_are_refused(small_network, dt):
+    inputs, ground = choose_electrodes(small_network.n_nodes, 5, 0)
+    with pytest.raises(ValueError, match="dt must be"):
+        Simulator(small_network, inputs, ground, dt)
+
+
+def test_bad_substeps_and_solver_options_are_refused(small_network):
+    with pytest.raises(ValueError, match="substeps"):
+        _sim(small_network).run(default_drive(3, 5, DT), substeps=0)
+    with pytest.raises(ValueError, match="preconditioner"):
+        SolverOptions(preconditioner="lu")
+    with pytest.raises(ValueError, match="vtol"):
+        SolverOptions(vtol=0.0)
+
+
+def test_bad_initial_state_is_refused(small_network):
+    inputs, ground = choose_electrodes(small_network.n_nodes, 5, 0)
+    with pytest.raises(ValueError, match="lambda0"):
+        Simulator(small_network, inputs, ground, DT, lambda0=np.zeros(3))
