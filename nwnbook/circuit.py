@@ -27,12 +27,22 @@ electrode (e) blocks. Two solvers live here:
 
 from __future__ import annotations
 
+import llvmlite.binding as llvm
 import numba
 import numpy as np
 import scipy.linalg
+from numba import types
+from numba.extending import get_cython_function_address
+
+# BLAS triangular solve for the Cholesky preconditioner, bound by symbol name so that the
+# compiled kernels stay cacheable (the address is registered afresh in every process).
+llvm.add_symbol("nwnbook_dtrsv", get_cython_function_address("scipy.linalg.cython_blas", "dtrsv"))
+_VP = types.voidptr
+_dtrsv = types.ExternalFunction("nwnbook_dtrsv", types.void(_VP, _VP, _VP, _VP, _VP, _VP, _VP, _VP))
 
 __all__ = [
     "check_electrodes",
+    "cholesky_preconditioner",
     "choose_electrodes",
     "dense_preconditioner",
     "kcl_residual",
@@ -179,6 +189,21 @@ def dense_preconditioner(
     return np.ascontiguousarray(full, dtype=dtype)
 
 
+def cholesky_preconditioner(
+    g: np.ndarray, edges: np.ndarray, n_nodes: int, free: np.ndarray
+) -> np.ndarray:
+    """Cholesky factor ``U`` of ``L_ff = U^T U`` (LAPACK ``potrf``), as the C-ordered ``U^T``.
+
+    The returned array's memory is ``U`` in Fortran order, as BLAS ``trsv`` reads it;
+    only its upper triangle (in Fortran terms) is meaningful.
+    """
+    lff = reduced_laplacian(g, edges, n_nodes, free)
+    c, info = scipy.linalg.lapack.dpotrf(lff.T, lower=False, overwrite_a=True)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"L_ff is not positive definite (potrf info {info})")
+    return c.T
+
+
 def kcl_residual(
     node_voltages: np.ndarray, g: np.ndarray, edges: np.ndarray, free: np.ndarray
 ) -> np.ndarray:
@@ -236,13 +261,35 @@ def pc_dense32(precond, diag, r, z, r32):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True)
+def pc_chol(precond, diag, r, z, r32):  # pragma: no cover - compiled
+    """z = (U^T U)^-1 r by two BLAS triangular solves with the Cholesky factor."""
+    z[:] = r
+    # n, incx, 'U', 'T', 'N' as 32-bit Fortran arguments
+    arg = np.array([r.size, 1, ord("U"), ord("T"), ord("N")], dtype=np.int32)
+    n, inc, up, tr, no = (
+        arg[0:].ctypes,
+        arg[1:].ctypes,
+        arg[2:].ctypes,
+        arg[3:].ctypes,
+        arg[4:].ctypes,
+    )
+    _dtrsv(up, tr, no, n, precond.ctypes, n, z.ctypes, inc)
+    _dtrsv(up, no, no, n, precond.ctypes, n, z.ctypes, inc)
+
+
+@numba.njit(cache=True)
 def pc_jacobi(precond, diag, r, z, r32):  # pragma: no cover - compiled
     """z = D^-1 r with the diagonal of L_ff."""
     for i in range(r.size):
         z[i] = r[i] / diag[i]
 
 
-PRECONDITIONERS = {"dense": pc_dense, "dense32": pc_dense32, "jacobi": pc_jacobi}
+PRECONDITIONERS = {
+    "dense": pc_dense,
+    "dense32": pc_dense32,
+    "chol": pc_chol,
+    "jacobi": pc_jacobi,
+}
 """Preconditioner kernels by name, for :func:`pcg_solve`."""
 
 

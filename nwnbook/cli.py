@@ -198,7 +198,9 @@ def build_parser() -> argparse.ArgumentParser:
         type=Path,
         help="drive .npy: (steps, inputs) volts, or (steps,) for the same on all",
     )
-    p.add_argument("--solver", default="auto", choices=["auto", "dense", "dense32", "jacobi"])
+    p.add_argument(
+        "--solver", default="auto", choices=["auto", "chol", "dense", "dense32", "jacobi"]
+    )
     p.add_argument(
         "--decay-stops-at-zero",
         action="store_true",

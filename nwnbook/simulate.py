@@ -29,13 +29,22 @@ from dataclasses import dataclass, field
 import numba
 import numpy as np
 
-from .circuit import PRECONDITIONERS, check_electrodes, dense_preconditioner, pcg_solve
+from .circuit import (
+    PRECONDITIONERS,
+    check_electrodes,
+    cholesky_preconditioner,
+    dense_preconditioner,
+    pcg_solve,
+)
 from .junction import JunctionParams, g_scalar, pack_constants, step_scalar
 from .network import NanowireNetwork
 
 __all__ = ["Record", "SimulationResult", "Simulator", "SolverOptions", "default_drive", "simulate"]
 
 _DENSE_MAX_FREE = 2500
+# Refresh cost of each preconditioner in PCG iterations per free node (measured at 474
+# free nodes: inverse 4.5 ms, Cholesky 1.4 ms; an iteration 37-45 us).
+_REFRESH_FACTOR = {"dense": 1 / 2, "dense32": 1 / 2, "chol": 1 / 16, "jacobi": 0.0}
 
 
 @dataclass(frozen=True)
@@ -44,10 +53,11 @@ class SolverOptions:
 
     Parameters
     ----------
-    preconditioner : {"auto", "dense", "dense32", "jacobi"}
-        ``dense``: inverse of a recent ``L_ff`` (float64); ``dense32``: the same stored in
-        float32 (half the memory traffic, PCG still in float64); ``jacobi``: diagonal.
-        ``auto`` picks ``dense`` up to 2,500 free nodes, ``jacobi`` above.
+    preconditioner : {"auto", "chol", "dense", "dense32", "jacobi"}
+        ``chol``: Cholesky factor of a recent ``L_ff`` (two BLAS triangular solves per
+        application; cheapest to refresh); ``dense``: its explicit inverse (one mat-vec);
+        ``dense32``: the inverse stored in float32 (PCG still in float64); ``jacobi``:
+        the diagonal. ``auto`` picks ``chol`` up to 2,500 free nodes, ``jacobi`` above.
     vtol : float
         Stop when the estimated voltage error is at most ``vtol`` times the largest
         electrode voltage magnitude (default 1e-12).
@@ -68,9 +78,11 @@ class SolverOptions:
     max_iter: int = 2000
 
     def __post_init__(self) -> None:
-        if self.preconditioner not in ("auto", "dense", "dense32", "jacobi"):
+        if self.preconditioner not in ("auto", *_REFRESH_FACTOR):
             raise ValueError(
-                "SolverOptions.preconditioner must be one of auto, dense, dense32, jacobi; "
+                "SolverOptions.preconditioner must be one of auto, "
+                + ", ".join(_REFRESH_FACTOR)
+                + "; "
                 f"got {self.preconditioner!r}"
             )
         if not (0 < self.vtol < 1e-3):
@@ -84,13 +96,15 @@ class SolverOptions:
 
     def refresh_cost(self, n_free: int) -> float:
         """The refresh cost (PCG iterations) used for ``n_free`` free nodes."""
-        return self.refactor_cost if self.refactor_cost is not None else max(8.0, n_free / 2)
+        if self.refactor_cost is not None:
+            return self.refactor_cost
+        return max(8.0, n_free * _REFRESH_FACTOR[self.resolve(n_free)])
 
     def resolve(self, n_free: int) -> str:
         """The preconditioner actually used for ``n_free`` free nodes."""
         if self.preconditioner != "auto":
             return self.preconditioner
-        return "dense" if n_free <= _DENSE_MAX_FREE else "jacobi"
+        return "chol" if n_free <= _DENSE_MAX_FREE else "jacobi"
 
 
 @dataclass(frozen=True)
@@ -246,12 +260,16 @@ class Simulator:
 
     # ------------------------------------------------------------------ solver
     def _refresh_preconditioner(self) -> None:
+        net = self.network
         if self.mode == "jacobi":
             return
-        dtype = np.float32 if self.mode == "dense32" else np.float64
-        self._precond = dense_preconditioner(
-            self.g, self.network.edges, self.network.n_nodes, self.free, dtype=dtype
-        )
+        if self.mode == "chol":
+            self._precond = cholesky_preconditioner(self.g, net.edges, net.n_nodes, self.free)
+        else:
+            dtype = np.float32 if self.mode == "dense32" else np.float64
+            self._precond = dense_preconditioner(
+                self.g, net.edges, net.n_nodes, self.free, dtype=dtype
+            )
         self._excess[0] = 0.0
         self.refactors += 1
 

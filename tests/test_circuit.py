@@ -8,6 +8,7 @@ import pytest
 from nwnbook.circuit import (
     PRECONDITIONERS,
     check_electrodes,
+    cholesky_preconditioner,
     choose_electrodes,
     dense_preconditioner,
     kcl_residual,
@@ -33,13 +34,14 @@ def _pcg(net, inputs, ground, g, volts, free, mode, precond_g=None):
     ea, eb = net.edges[:, 0].copy(), net.edges[:, 1].copy()
     v = np.zeros(n)
     v[inputs] = volts
+    pg = g if precond_g is None else precond_g
     if mode == "jacobi":
         precond = np.zeros((0, 0))
+    elif mode == "chol":
+        precond = cholesky_preconditioner(pg, net.edges, n, free)
     else:
         dtype = np.float32 if mode == "dense32" else np.float64
-        precond = dense_preconditioner(
-            g if precond_g is None else precond_g, net.edges, n, free, dtype=dtype
-        )
+        precond = dense_preconditioner(pg, net.edges, n, free, dtype=dtype)
     its = pcg_solve(
         v,
         g,
@@ -58,7 +60,7 @@ def _pcg(net, inputs, ground, g, volts, free, mode, precond_g=None):
     return v, its
 
 
-@pytest.mark.parametrize("mode", ["dense", "dense32", "jacobi"])
+@pytest.mark.parametrize("mode", ["chol", "dense", "dense32", "jacobi"])
 def test_pcg_matches_dense_mna_reference(small_network, mode):
     inputs, ground, g, volts, free = _setup(small_network)
     v, its = _pcg(small_network, inputs, ground, g, volts, free, mode)
@@ -73,10 +75,11 @@ def test_pcg_matches_dense_mna_reference(small_network, mode):
     assert np.max(np.abs(v - ref)) <= 1e-10 * np.max(np.abs(volts))
 
 
-def test_pcg_with_a_stale_preconditioner_still_converges(small_network):
+@pytest.mark.parametrize("mode", ["chol", "dense"])
+def test_pcg_with_a_stale_preconditioner_still_converges(small_network, mode):
     inputs, ground, g, volts, free = _setup(small_network)
     stale = conductance(np.random.default_rng(7).uniform(-0.015, 0.015, small_network.n_edges))
-    v, its = _pcg(small_network, inputs, ground, g, volts, free, "dense", precond_g=stale)
+    v, its = _pcg(small_network, inputs, ground, g, volts, free, mode, precond_g=stale)
     ref = solve_mna_dense(
         g,
         small_network.edges,

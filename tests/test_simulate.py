@@ -21,7 +21,7 @@ def _free(sim):
     return sim.free
 
 
-@pytest.mark.parametrize("mode", ["dense", "dense32", "jacobi"])
+@pytest.mark.parametrize("mode", ["chol", "dense", "dense32", "jacobi"])
 def test_every_step_satisfies_kirchhoff_and_stays_in_range(small_network, mode):
     sim = _sim(small_network, solver=SolverOptions(preconditioner=mode))
     drive = default_drive(150, 5, DT, seed=1, amplitude=0.5)
