@@ -16,6 +16,7 @@ junctions with ``|lambda| >= lambda_crit`` after a warm-up is near the target.
 
 from __future__ import annotations
 
+import itertools
 import multiprocessing as mp
 import os
 import time
@@ -115,25 +116,44 @@ def reference_steps(
     return out, lam
 
 
-def _time_point(net, point, seed, dt, solver, warmup, steps, ref_steps, compare_steps):
+def _time_point(net, point, seed, dt, solver, warmup, steps, ref_steps, compare_steps, rounds=3):
+    """Steps/s of the simulator and the reference at one operating point.
+
+    The two are timed in ``rounds`` interleaved rounds (the machine's speed drifts) and
+    the medians reported; the relative difference is the worst over ``compare_steps``
+    live steps of the simulator against the dense solve of the same conductances.
+    """
     amplitude = _amplitude_for(net, point, seed, dt, solver, warmup)
     drive = bench_drive(warmup + steps + compare_steps, amplitude, seed, dt)
     sim = _simulator(net, seed, dt, solver)
     sim.run(drive[:warmup], record=Record(nodes=None))
     refactors0 = sim.refactors
-    t0 = time.perf_counter()
-    res = sim.run(drive[warmup : warmup + steps], record=Record(nodes=None))
-    elapsed = time.perf_counter() - t0
+    if ref_steps:
+        reference_steps(net, sim.inputs, sim.ground, sim.lam, drive[:1], dt)  # compile, warm up
+    rates, ref_rates, iterations = [], [], []
+    bounds = np.linspace(warmup, warmup + steps, rounds + 1).astype(int)
+    for lo, hi in itertools.pairwise(bounds):
+        t0 = time.perf_counter()
+        res = sim.run(drive[lo:hi], record=Record(nodes=None))
+        rates.append((hi - lo) / (time.perf_counter() - t0))
+        iterations.append(res.iterations)
+        if ref_steps:
+            n_ref = max(1, ref_steps // rounds)
+            t0 = time.perf_counter()
+            reference_steps(net, sim.inputs, sim.ground, sim.lam, drive[lo : lo + n_ref], dt)
+            ref_rates.append(n_ref / (time.perf_counter() - t0))
     on = _on_fraction(sim)
-    # One-step comparison at identical states, on the simulator's live solver state.
     tail = sim.run(drive[warmup + steps :], record=Record(conductance=True))
     electrodes = np.concatenate([sim.inputs, sim.ground])
     worst = 0.0
     for k in range(compare_steps):
         volts = np.concatenate([tail.electrode_voltages[k], np.zeros(sim.ground.size)])
         ref = solve_mna_dense(tail.conductance[k], net.edges, net.n_nodes, electrodes, volts)
-        worst = max(worst, float(np.max(np.abs(tail.node_voltages[k] - ref)) / np.max(np.abs(ref))))
-    record = {
+        diff = np.max(np.abs(tail.node_voltages[k] - ref)) / np.max(np.abs(ref))
+        worst = max(worst, float(diff))
+    rate = float(np.median(rates))
+    ref_rate = float(np.median(ref_rates)) if ref_rates else None
+    return {
         "nodes": net.n_nodes,
         "edges": net.n_edges,
         "operating_point": point.name,
@@ -141,23 +161,15 @@ def _time_point(net, point, seed, dt, solver, warmup, steps, ref_steps, compare_
         "amplitude_V": amplitude,
         "preconditioner": sim.mode,
         "steps": steps,
-        "steps_per_s": steps / elapsed,
-        "mean_iterations": float(res.iterations.mean()),
+        "steps_per_s": rate,
+        "steps_per_s_rounds": rates,
+        "mean_iterations": float(np.concatenate(iterations).mean()),
         "refactors": sim.refactors - refactors0,
         "max_rel_diff": worst,
-        "reference_steps_per_s": None,
-        "ratio": None,
+        "reference_steps_per_s": ref_rate,
+        "reference_steps_per_s_rounds": ref_rates,
+        "ratio": rate / ref_rate if ref_rate else None,
     }
-    if ref_steps:
-        reference_steps(net, sim.inputs, sim.ground, sim.lam, drive[:1], dt)  # compile, warm up
-        t0 = time.perf_counter()
-        reference_steps(
-            net, sim.inputs, sim.ground, sim.lam, drive[warmup : warmup + ref_steps], dt
-        )
-        ref_rate = ref_steps / (time.perf_counter() - t0)
-        record["reference_steps_per_s"] = ref_rate
-        record["ratio"] = record["steps_per_s"] / ref_rate
-    return record
 
 
 def _parallel_worker(args) -> float:
@@ -178,7 +190,7 @@ def run_benchmark(
     sizes=(250, 500, 1000, 2000, 5000),
     steps: int = 600,
     warmup: int = 300,
-    ref_steps: int = 40,
+    ref_steps: int = 60,
     compare_steps: int = 10,
     dt: float = 0.05,
     seed: int = 0,
