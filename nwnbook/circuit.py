@@ -17,34 +17,20 @@ electrode (e) blocks. Two solvers live here:
   analysis system of size ``(N + K)`` with one Lagrange row per electrode, solved by
   ``numpy.linalg.solve`` every step. It is the reference.
 - :func:`pcg_solve`: preconditioned conjugate gradients on the reduced system
-  ``L_ff``, compiled with numba, used by the time loop. Its preconditioner is either
-  the dense inverse of ``L_ff`` at a recent set of conductances (refreshed when the
-  iteration count grows: consecutive steps change few conductances much) or the
-  Jacobi diagonal (for large networks). It stops when the estimated error
-  ``max |P r|`` (V) falls below ``tol`` (an error-based stop: with a good warm start a
+  ``L_ff``, compiled with numba, used by the time loop, with the preconditioners of
+  :mod:`nwnbook.preconditioners`. It stops when the estimated error ``max |M^-1 r|``
+  (V) falls below ``tol`` (an error-based stop: with a good warm start a
   residual-based stop ends too early).
 """
 
 from __future__ import annotations
 
-import llvmlite.binding as llvm
 import numba
 import numpy as np
-import scipy.linalg
-from numba import types
-from numba.extending import get_cython_function_address
-
-# BLAS triangular solve for the Cholesky preconditioner, bound by symbol name so that the
-# compiled kernels stay cacheable (the address is registered afresh in every process).
-llvm.add_symbol("nwnbook_dtrsv", get_cython_function_address("scipy.linalg.cython_blas", "dtrsv"))
-_VP = types.voidptr
-_dtrsv = types.ExternalFunction("nwnbook_dtrsv", types.void(_VP, _VP, _VP, _VP, _VP, _VP, _VP, _VP))
 
 __all__ = [
     "check_electrodes",
-    "cholesky_preconditioner",
     "choose_electrodes",
-    "dense_preconditioner",
     "kcl_residual",
     "pcg_solve",
     "reduced_laplacian",
@@ -173,37 +159,6 @@ def _assemble_reduced(g, ea, eb, pos, n_free):  # pragma: no cover - compiled
     return out
 
 
-def dense_preconditioner(
-    g: np.ndarray, edges: np.ndarray, n_nodes: int, free: np.ndarray, dtype=np.float64
-) -> np.ndarray:
-    """Explicit inverse of ``L_ff`` (Cholesky, LAPACK ``potrf``/``potri``), shape (n_f, n_f)."""
-    lff = reduced_laplacian(g, edges, n_nodes, free)
-    c, info = scipy.linalg.lapack.dpotrf(lff, lower=False, overwrite_a=True)
-    if info != 0:
-        raise np.linalg.LinAlgError(f"L_ff is not positive definite (potrf info {info})")
-    inv, info = scipy.linalg.lapack.dpotri(c, lower=False, overwrite_c=True)
-    if info != 0:
-        raise np.linalg.LinAlgError(f"inverting L_ff failed (potri info {info})")
-    upper = np.triu(inv)
-    full = upper + np.triu(inv, k=1).T
-    return np.ascontiguousarray(full, dtype=dtype)
-
-
-def cholesky_preconditioner(
-    g: np.ndarray, edges: np.ndarray, n_nodes: int, free: np.ndarray
-) -> np.ndarray:
-    """Cholesky factor ``U`` of ``L_ff = U^T U`` (LAPACK ``potrf``), as the C-ordered ``U^T``.
-
-    The returned array's memory is ``U`` in Fortran order, as BLAS ``trsv`` reads it;
-    only its upper triangle (in Fortran terms) is meaningful.
-    """
-    lff = reduced_laplacian(g, edges, n_nodes, free)
-    c, info = scipy.linalg.lapack.dpotrf(lff.T, lower=False, overwrite_a=True)
-    if info != 0:
-        raise np.linalg.LinAlgError(f"L_ff is not positive definite (potrf info {info})")
-    return c.T
-
-
 def kcl_residual(
     node_voltages: np.ndarray, g: np.ndarray, edges: np.ndarray, free: np.ndarray
 ) -> np.ndarray:
@@ -247,55 +202,8 @@ def _lff_matvec(g, fa, fb, x, y):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True)
-def pc_dense(precond, diag, r, z, r32):  # pragma: no cover - compiled
-    """z = P r with a float64 dense preconditioner."""
-    z[:] = np.dot(precond, r)
-
-
-@numba.njit(cache=True)
-def pc_dense32(precond, diag, r, z, r32):  # pragma: no cover - compiled
-    """z = P r with a float32 dense preconditioner (r rounded to float32)."""
-    for i in range(r.size):
-        r32[i] = r[i]
-    z[:] = np.dot(precond, r32)
-
-
-@numba.njit(cache=True)
-def pc_chol(precond, diag, r, z, r32):  # pragma: no cover - compiled
-    """z = (U^T U)^-1 r by two BLAS triangular solves with the Cholesky factor."""
-    z[:] = r
-    # n, incx, 'U', 'T', 'N' as 32-bit Fortran arguments
-    arg = np.array([r.size, 1, ord("U"), ord("T"), ord("N")], dtype=np.int32)
-    n, inc, up, tr, no = (
-        arg[0:].ctypes,
-        arg[1:].ctypes,
-        arg[2:].ctypes,
-        arg[3:].ctypes,
-        arg[4:].ctypes,
-    )
-    _dtrsv(up, tr, no, n, precond.ctypes, n, z.ctypes, inc)
-    _dtrsv(up, no, no, n, precond.ctypes, n, z.ctypes, inc)
-
-
-@numba.njit(cache=True)
-def pc_jacobi(precond, diag, r, z, r32):  # pragma: no cover - compiled
-    """z = D^-1 r with the diagonal of L_ff."""
-    for i in range(r.size):
-        z[i] = r[i] / diag[i]
-
-
-PRECONDITIONERS = {
-    "dense": pc_dense,
-    "dense32": pc_dense32,
-    "chol": pc_chol,
-    "jacobi": pc_jacobi,
-}
-"""Preconditioner kernels by name, for :func:`pcg_solve`."""
-
-
-@numba.njit(cache=True)
 def pcg_solve(
-    v, g, ea, eb, fa, fb, free_idx, apply_pc, precond, tol, max_iter, work, r32
+    v, g, ea, eb, fa, fb, free_idx, apply_pc, pc, tol, max_iter, work
 ):  # pragma: no cover
     """Solve KCL for the free entries of ``v`` in place by preconditioned CG.
 
@@ -310,13 +218,13 @@ def pcg_solve(
     free_idx : (n_f,) int64
         Free nodes.
     apply_pc : compiled function
-        One of :data:`PRECONDITIONERS`.
-    precond : (n_f, n_f) float64/float32 for the dense kernels; ignored by Jacobi.
+        ``apply(pc, diag, r, z)``, one of :data:`nwnbook.preconditioners.APPLY`.
+    pc : tuple
+        Its state (:func:`nwnbook.preconditioners.build`).
     tol : float
         Stop when the estimated error ``max |z|`` (V) is at most ``tol``.
     max_iter : int
     work : (6, n_f) float64 scratch; ``work[5]`` receives the diagonal of ``L_ff``.
-    r32 : (n_f,) float32 scratch for ``pc_dense32``.
 
     Returns
     -------
@@ -337,7 +245,7 @@ def pcg_solve(
         if j >= 0:
             r[j] += cur
             diag[j] += g[k]
-    apply_pc(precond, diag, r, z, r32)
+    apply_pc(pc, diag, r, z)
     rz = 0.0
     for i in range(n_f):
         rz += r[i] * z[i]
@@ -361,7 +269,7 @@ def pcg_solve(
         for i in range(n_f):
             v[free_idx[i]] += alpha * p[i]
             r[i] -= alpha * ap[i]
-        apply_pc(precond, diag, r, z, r32)
+        apply_pc(pc, diag, r, z)
         rz_new = 0.0
         for i in range(n_f):
             rz_new += r[i] * z[i]

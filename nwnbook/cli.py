@@ -199,7 +199,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="drive .npy: (steps, inputs) volts, or (steps,) for the same on all",
     )
     p.add_argument(
-        "--solver", default="auto", choices=["auto", "chol", "dense", "dense32", "jacobi"]
+        "--solver",
+        default="auto",
+        choices=["auto", "chol", "lowrank", "dense", "dense32", "jacobi"],
     )
     p.add_argument(
         "--decay-stops-at-zero",

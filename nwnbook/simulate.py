@@ -29,22 +29,23 @@ from dataclasses import dataclass, field
 import numba
 import numpy as np
 
-from .circuit import (
-    PRECONDITIONERS,
-    check_electrodes,
-    cholesky_preconditioner,
-    dense_preconditioner,
-    pcg_solve,
-)
+from . import preconditioners
+from .circuit import check_electrodes, pcg_solve
 from .junction import JunctionParams, g_scalar, pack_constants, step_scalar
 from .network import NanowireNetwork
 
 __all__ = ["Record", "SimulationResult", "Simulator", "SolverOptions", "default_drive", "simulate"]
 
 _DENSE_MAX_FREE = 2500
-# Refresh cost of each preconditioner in PCG iterations per free node (measured at 474
-# free nodes: inverse 4.5 ms, Cholesky 1.4 ms; an iteration 37-45 us).
-_REFRESH_FACTOR = {"dense": 1 / 2, "dense32": 1 / 2, "chol": 1 / 16, "jacobi": 0.0}
+# Refresh cost of each preconditioner in PCG iterations per free node, measured at 474
+# free nodes: Cholesky 1.3-1.9 ms vs ~57 us an iteration; inverse 4.6-5.7 ms vs ~45 us.
+_REFRESH_FACTOR = {
+    "chol": 1 / 16,
+    "lowrank": 1 / 4,
+    "dense": 1 / 4,
+    "dense32": 1 / 4,
+    "jacobi": 0.0,
+}
 
 
 @dataclass(frozen=True)
@@ -53,20 +54,21 @@ class SolverOptions:
 
     Parameters
     ----------
-    preconditioner : {"auto", "chol", "dense", "dense32", "jacobi"}
-        ``chol``: Cholesky factor of a recent ``L_ff`` (two BLAS triangular solves per
-        application; cheapest to refresh); ``dense``: its explicit inverse (one mat-vec);
-        ``dense32``: the inverse stored in float32 (PCG still in float64); ``jacobi``:
-        the diagonal. ``auto`` picks ``chol`` up to 2,500 free nodes, ``jacobi`` above.
+    preconditioner : {"auto", "chol", "lowrank", "dense", "dense32", "jacobi"}
+        See :mod:`nwnbook.preconditioners`. ``auto`` picks ``chol`` up to 2,500 free
+        nodes and ``jacobi`` above.
     vtol : float
         Stop when the estimated voltage error is at most ``vtol`` times the largest
         electrode voltage magnitude (default 1e-12).
     refactor_cost : float or None
-        Cost of refreshing the dense preconditioner, in PCG iterations. The loop refreshes
-        it once the iterations beyond two per solve, summed since the last refresh,
-        reach this cost (a rent-or-buy rule that depends only on iteration counts, so a
-        run is deterministic). ``None`` (default): ``n_free / 2`` (a refresh of 474 free
-        nodes costs ~4.5 ms, an iteration ~37 us; the factor 2 was best in a sweep).
+        Cost of refreshing the preconditioner, in PCG iterations. The loop refreshes it
+        once the iterations beyond two per solve, summed since the last refresh, reach
+        this cost (a rent-or-buy rule that depends only on iteration counts, so a run is
+        deterministic). ``None`` (default): ``n_free`` times a per-kind factor measured
+        at 474 free nodes (``_REFRESH_FACTOR``).
+    lowrank_max, lowrank_tol : int, float
+        ``lowrank`` only: capacity of the Woodbury correction (junctions) and the
+        relative conductance change that enters a junction into it.
     max_iter : int
         PCG iteration cap per solve; a step that hits it is redone after a refresh
         (dense) or reported as an error (Jacobi).
@@ -76,6 +78,8 @@ class SolverOptions:
     vtol: float = 1e-12
     refactor_cost: float | None = None
     max_iter: int = 2000
+    lowrank_max: int = 64
+    lowrank_tol: float = 1e-9
 
     def __post_init__(self) -> None:
         if self.preconditioner not in ("auto", *_REFRESH_FACTOR):
@@ -93,6 +97,14 @@ class SolverOptions:
             )
         if self.max_iter < 1:
             raise ValueError(f"SolverOptions.max_iter must be >= 1, got {self.max_iter!r}")
+        if not (1 <= self.lowrank_max <= 1024):
+            raise ValueError(
+                f"SolverOptions.lowrank_max must lie in [1, 1024], got {self.lowrank_max!r}"
+            )
+        if not (0 < self.lowrank_tol < 1):
+            raise ValueError(
+                f"SolverOptions.lowrank_tol must lie in (0, 1), got {self.lowrank_tol!r}"
+            )
 
     def refresh_cost(self, n_free: int) -> float:
         """The refresh cost (PCG iterations) used for ``n_free`` free nodes."""
@@ -251,25 +263,26 @@ class Simulator:
         self.v = np.zeros(n)
         self.v_probe = np.zeros(n)
         self._work = np.zeros((6, self.free.size))
-        self._r32 = np.zeros(self.free.size, dtype=np.float32)
         self._refresh_cost = self.solver.refresh_cost(self.free.size)
         self._excess = np.zeros(1)
-        self._precond = np.zeros((0, 0))
+        self._pc: tuple | None = None
         self.refactors = 0
         self.steps_done = 0
 
     # ------------------------------------------------------------------ solver
     def _refresh_preconditioner(self) -> None:
-        net = self.network
-        if self.mode == "jacobi":
+        net, opt = self.network, self.solver
+        if self.mode == "jacobi" and self._pc is not None:
             return
-        if self.mode == "chol":
-            self._precond = cholesky_preconditioner(self.g, net.edges, net.n_nodes, self.free)
-        else:
-            dtype = np.float32 if self.mode == "dense32" else np.float64
-            self._precond = dense_preconditioner(
-                self.g, net.edges, net.n_nodes, self.free, dtype=dtype
-            )
+        self._pc = preconditioners.build(
+            self.mode,
+            self.g,
+            net.edges,
+            net.n_nodes,
+            self.free,
+            lowrank_max=opt.lowrank_max,
+            lowrank_tol=opt.lowrank_tol,
+        )
         self._excess[0] = 0.0
         self.refactors += 1
 
@@ -364,7 +377,7 @@ class Simulator:
         total = drive.shape[0] * substeps
         s = 0
         stuck_at = -1
-        if self.mode != "jacobi" and self._precond.shape[0] == 0:
+        if self._pc is None:
             self._refresh_preconditioner()
         while s < total:
             done, status = _run_steps(
@@ -384,9 +397,10 @@ class Simulator:
                 self.free,
                 self.inputs,
                 self.ground,
-                PRECONDITIONERS[self.mode],
-                self._precond,
-                self._r32,
+                preconditioners.PREPARE[self.mode],
+                preconditioners.APPLY[self.mode],
+                self._pc,
+                self.mode != "jacobi",
                 self.solver.vtol,
                 self.solver.max_iter,
                 self._refresh_cost,
@@ -496,9 +510,10 @@ def _run_steps(
     free_idx,
     inputs,
     ground,
+    prepare_pc,
     apply_pc,
-    precond,
-    r32,
+    pc,
+    refreshable,
     vtol,
     max_iter,
     refresh_cost,
@@ -515,12 +530,12 @@ def _run_steps(
 ):  # pragma: no cover - compiled
     """Simulated steps ``s0 ..`` of ``drive`` (held ``substeps`` each); returns (next step, status).
 
-    Stops early with status 1 once the iterations beyond two per step, summed in
-    ``excess[0]`` since the last refresh, reach ``refresh_cost`` (dense preconditioner
-    only), and with status 2, before touching the state, when a solve hits ``max_iter``.
+    Stops early with status 1 when the preconditioner asks for a refresh before a step
+    (``prepare_pc``) or once the iterations beyond two per step, summed in ``excess[0]``
+    since the last refresh, reach ``refresh_cost``; and with status 2, before touching
+    the state, when a solve hits ``max_iter``.
     """
     total = drive.shape[0] * substeps
-    dense = precond.shape[0] > 0
     n_in = inputs.size
     for s in range(s0, total):
         row = row0 + s - s0
@@ -532,9 +547,9 @@ def _run_steps(
                 scale = abs(volts[k])
         for k in range(ground.size):
             v[ground[k]] = 0.0
-        its = pcg_solve(
-            v, g, ea, eb, fa, fb, free_idx, apply_pc, precond, vtol * scale, max_iter, work, r32
-        )
+        if prepare_pc(pc, g, fa, fb) != 0:
+            return s, 1
+        its = pcg_solve(v, g, ea, eb, fa, fb, free_idx, apply_pc, pc, vtol * scale, max_iter, work)
         if its < 0:
             return s, 2
         if want_probe:
@@ -543,7 +558,7 @@ def _run_steps(
             for k in range(ground.size):
                 v_probe[ground[k]] = 0.0
             pits = pcg_solve(
-                v_probe, g, ea, eb, fa, fb, free_idx, apply_pc, precond, vtol, max_iter, work, r32
+                v_probe, g, ea, eb, fa, fb, free_idx, apply_pc, pc, vtol, max_iter, work
             )
             if pits < 0:
                 return s, 2
@@ -566,7 +581,7 @@ def _run_steps(
                 g[k] = g_scalar(new, par)
         if rec_lam.shape[0] > 0:
             rec_lam[row, :] = lam
-        if dense and its > 2:
+        if refreshable and its > 2:
             excess[0] += its - 2
             if excess[0] >= refresh_cost:
                 return s + 1, 1

@@ -5,14 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from nwnbook import preconditioners
 from nwnbook.circuit import (
-    PRECONDITIONERS,
     check_electrodes,
-    cholesky_preconditioner,
     choose_electrodes,
-    dense_preconditioner,
     kcl_residual,
     pcg_solve,
+    reduced_laplacian,
     solve_mna_dense,
 )
 from nwnbook.junction import conductance
@@ -34,33 +33,16 @@ def _pcg(net, inputs, ground, g, volts, free, mode, precond_g=None):
     ea, eb = net.edges[:, 0].copy(), net.edges[:, 1].copy()
     v = np.zeros(n)
     v[inputs] = volts
-    pg = g if precond_g is None else precond_g
-    if mode == "jacobi":
-        precond = np.zeros((0, 0))
-    elif mode == "chol":
-        precond = cholesky_preconditioner(pg, net.edges, n, free)
-    else:
-        dtype = np.float32 if mode == "dense32" else np.float64
-        precond = dense_preconditioner(pg, net.edges, n, free, dtype=dtype)
+    pc = preconditioners.build(mode, g if precond_g is None else precond_g, net.edges, n, free)
+    assert preconditioners.PREPARE[mode](pc, g, pos[ea], pos[eb]) == 0
+    work = np.zeros((6, free.size))
     its = pcg_solve(
-        v,
-        g,
-        ea,
-        eb,
-        pos[ea],
-        pos[eb],
-        free,
-        PRECONDITIONERS[mode],
-        precond,
-        1e-13,
-        5000,
-        np.zeros((6, free.size)),
-        np.zeros(free.size, np.float32),
+        v, g, ea, eb, pos[ea], pos[eb], free, preconditioners.APPLY[mode], pc, 1e-13, 5000, work
     )
     return v, its
 
 
-@pytest.mark.parametrize("mode", ["chol", "dense", "dense32", "jacobi"])
+@pytest.mark.parametrize("mode", preconditioners.KINDS)
 def test_pcg_matches_dense_mna_reference(small_network, mode):
     inputs, ground, g, volts, free = _setup(small_network)
     v, its = _pcg(small_network, inputs, ground, g, volts, free, mode)
@@ -75,7 +57,7 @@ def test_pcg_matches_dense_mna_reference(small_network, mode):
     assert np.max(np.abs(v - ref)) <= 1e-10 * np.max(np.abs(volts))
 
 
-@pytest.mark.parametrize("mode", ["chol", "dense"])
+@pytest.mark.parametrize("mode", ["chol", "dense", "lowrank"])
 def test_pcg_with_a_stale_preconditioner_still_converges(small_network, mode):
     inputs, ground, g, volts, free = _setup(small_network)
     stale = conductance(np.random.default_rng(7).uniform(-0.015, 0.015, small_network.n_edges))
@@ -87,7 +69,7 @@ def test_pcg_with_a_stale_preconditioner_still_converges(small_network, mode):
         np.concatenate([inputs, ground]),
         np.concatenate([volts, [0.0]]),
     )
-    assert its > 1
+    assert its >= 1
     assert np.max(np.abs(v - ref)) <= 1e-10
 
 
@@ -136,3 +118,21 @@ def test_choose_electrodes_is_seeded_and_disjoint():
 def test_bad_electrodes_are_refused_by_name(inputs, ground, message):
     with pytest.raises(ValueError, match=message):
         check_electrodes(10, inputs, ground)
+
+
+def test_lowrank_correction_inverts_the_changed_matrix_exactly(small_network):
+    net = small_network
+    inputs, ground, g0, _, free = _setup(net, seed=4)
+    pos = -np.ones(net.n_nodes, dtype=np.int64)
+    pos[free] = np.arange(free.size)
+    fa, fb = pos[net.edges[:, 0]], pos[net.edges[:, 1]]
+    g = g0.copy()
+    changed = np.random.default_rng(5).choice(net.n_edges, 6, replace=False)
+    g[changed] *= np.array([1e3, 1e-3, 50.0, 0.2, 7.0, 1e2])
+    pc = preconditioners.build("lowrank", g0, net.edges, net.n_nodes, free)
+    assert preconditioners.PREPARE["lowrank"](pc, g, fa, fb) == 0
+    r = np.random.default_rng(6).standard_normal(free.size)
+    z = np.zeros(free.size)
+    preconditioners.APPLY["lowrank"](pc, np.ones(free.size), r, z)
+    exact = np.linalg.solve(reduced_laplacian(g, net.edges, net.n_nodes, free), r)
+    np.testing.assert_allclose(z, exact, rtol=1e-8, atol=1e-8 * np.abs(exact).max())

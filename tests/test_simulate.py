@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from nwnbook import preconditioners
 from nwnbook.circuit import choose_electrodes, kcl_residual, solve_mna_dense
 from nwnbook.junction import JunctionParams, conductance, update_state
 from nwnbook.simulate import Record, Simulator, SolverOptions, default_drive, simulate
@@ -21,7 +22,7 @@ def _free(sim):
     return sim.free
 
 
-@pytest.mark.parametrize("mode", ["chol", "dense", "dense32", "jacobi"])
+@pytest.mark.parametrize("mode", preconditioners.KINDS)
 def test_every_step_satisfies_kirchhoff_and_stays_in_range(small_network, mode):
     sim = _sim(small_network, solver=SolverOptions(preconditioner=mode))
     drive = default_drive(150, 5, DT, seed=1, amplitude=0.5)

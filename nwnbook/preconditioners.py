@@ -1,0 +1,279 @@
+"""Preconditioners for the conjugate-gradient Kirchhoff solve of :mod:`nwnbook.circuit`.
+
+Consecutive steps of the time loop change few conductances much: at a typical
+operating point ~30 of ~9,900 junctions change by more than 1e-9 (relative) per step
+and ~60 within 20 steps. Every preconditioner here is therefore built from the reduced
+Laplacian ``A0 = L_ff(g0)`` at a recent set of conductances ``g0`` and refreshed by the
+time loop when it pays (:class:`nwnbook.simulate.SolverOptions`):
+
+``chol``
+    Cholesky factor ``A0 = U^T U`` (LAPACK ``potrf``); applied by two BLAS ``trsv``.
+``dense``
+    Explicit inverse ``P = A0^-1`` (``potrf`` + ``potri``); applied by one ``gemv``.
+``dense32``
+    The same inverse stored in float32 (half the memory traffic).
+``lowrank``
+    ``P`` plus an exact Woodbury correction for the junctions whose conductance moved
+    by more than ``tol`` (relative) since ``g0``, up to ``lowrank_max`` of them (the
+    first to move; once full, further changes are left to the CG iterations, whose
+    count then triggers a refresh): with ``U`` their incidence vectors on the free
+    nodes and ``D = diag(g - g0)``,
+
+    .. math::
+
+        (A_0 + U D U^T)^{-1} r = y - P U (I + D\\,U^T P U)^{-1} D\\,U^T y,\\qquad y = P r,
+
+    where ``U^T P U`` needs only entries of ``P`` and the small ``m x m`` system is
+    factored once per step (LAPACK ``getrf``). The other junctions' changes are below
+    ``tol`` and are left to the CG iterations, which then converge in one or two steps.
+``jacobi``
+    The diagonal of ``L_ff`` (for networks too large for a dense factor).
+
+Each kind is a pair of compiled kernels ``prepare(state, g, fa, fb) -> status`` (once
+per solve step; nonzero asks for a refresh) and ``apply(state, diag, r, z)``
+(``z = M^-1 r``), and a state tuple made by :func:`build`.
+"""
+
+from __future__ import annotations
+
+import llvmlite.binding as llvm
+import numba
+import numpy as np
+import scipy.linalg
+from numba import types
+from numba.extending import get_cython_function_address
+
+from .circuit import reduced_laplacian
+
+__all__ = ["APPLY", "KINDS", "PREPARE", "build"]
+
+# BLAS/LAPACK from SciPy, bound by symbol name so that the compiled kernels stay
+# cacheable (the addresses are registered afresh in every process).
+for _lib, _name in (("blas", "dtrsv"), ("lapack", "dgetrf"), ("lapack", "dgetrs")):
+    llvm.add_symbol(
+        f"nwnbook_{_name}", get_cython_function_address(f"scipy.linalg.cython_{_lib}", _name)
+    )
+_VP = types.voidptr
+_dtrsv = types.ExternalFunction("nwnbook_dtrsv", types.void(*[_VP] * 8))
+_dgetrf = types.ExternalFunction("nwnbook_dgetrf", types.void(*[_VP] * 6))
+_dgetrs = types.ExternalFunction("nwnbook_dgetrs", types.void(*[_VP] * 9))
+
+KINDS = ("chol", "lowrank", "dense", "dense32", "jacobi")
+"""Names of the preconditioners."""
+
+
+def _inverse(lff: np.ndarray) -> np.ndarray:
+    c, info = scipy.linalg.lapack.dpotrf(lff, lower=False, overwrite_a=True)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"L_ff is not positive definite (potrf info {info})")
+    inv, info = scipy.linalg.lapack.dpotri(c, lower=False, overwrite_c=True)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"inverting L_ff failed (potri info {info})")
+    return _symmetrise_upper(inv)
+
+
+@numba.njit(cache=True)
+def _symmetrise_upper(a):  # pragma: no cover - compiled
+    """C-ordered symmetric matrix from the upper triangle (Fortran sense) of ``a``."""
+    n = a.shape[0]
+    out = np.empty((n, n))
+    for i in range(n):
+        for j in range(i, n):
+            out[i, j] = a[i, j]
+            out[j, i] = a[i, j]
+    return out
+
+
+def build(
+    kind: str,
+    g: np.ndarray,
+    edges: np.ndarray,
+    n_nodes: int,
+    free: np.ndarray,
+    lowrank_max: int = 64,
+    lowrank_tol: float = 1e-9,
+) -> tuple:
+    """The state tuple of preconditioner ``kind`` at conductances ``g`` (E,).
+
+    Parameters
+    ----------
+    kind : str
+        One of :data:`KINDS`.
+    g : numpy.ndarray, shape (E,)
+        Conductances ``g0`` (S) of the reference matrix.
+    edges, n_nodes, free
+        The network's edges (E, 2), its size and the free nodes (n_f,).
+    lowrank_max : int
+        ``lowrank``: junctions the correction holds before a refresh is asked for.
+    lowrank_tol : float
+        ``lowrank``: relative conductance change that puts a junction in the correction.
+    """
+    n_f = free.size
+    if kind == "jacobi":
+        return (np.zeros(1),)
+    lff = reduced_laplacian(g, edges, n_nodes, free)
+    if kind == "chol":
+        c, info = scipy.linalg.lapack.dpotrf(lff.T, lower=False, overwrite_a=True)
+        if info != 0:
+            raise np.linalg.LinAlgError(f"L_ff is not positive definite (potrf info {info})")
+        # c.T is C-contiguous and its memory is U in Fortran order, as trsv reads it.
+        return (c.T, np.array([n_f, 1, ord("U"), ord("T"), ord("N")], dtype=np.int32))
+    inv = _inverse(lff)
+    if kind == "dense":
+        return (inv,)
+    if kind == "dense32":
+        return (inv.astype(np.float32), np.zeros(n_f, dtype=np.float32))
+    if kind == "lowrank":
+        m = int(lowrank_max)
+        pos = -np.ones(n_nodes, dtype=np.int64)
+        pos[free] = np.arange(n_f)
+        return (
+            inv,
+            g.copy(),
+            -np.ones(g.size, dtype=np.int64),  # slot of each junction in the correction
+            np.zeros(m, dtype=np.int64),  # junction of each slot
+            np.zeros(m, dtype=np.int64),  # free position of its first end (-1: electrode)
+            np.zeros(m, dtype=np.int64),  # ... of its second end
+            np.zeros((m, m)),  # U^T P U
+            np.zeros((m, m)),  # LU factors of I + D U^T P U
+            np.zeros(m, dtype=np.int32),  # pivots
+            np.zeros(m),  # D
+            np.zeros(m),  # right-hand side / solution of the small system
+            np.array([0, m], dtype=np.int64),  # slots in use, capacity
+            np.array([lowrank_tol]),
+            np.array([0, 1, m, ord("T")], dtype=np.int32),  # LAPACK scalars: info, 1, lda, 'T'
+        )
+    raise ValueError(f"preconditioner must be one of {', '.join(KINDS)}; got {kind!r}")
+
+
+@numba.njit(cache=True)
+def _prepare_none(state, g, fa, fb):  # pragma: no cover - compiled
+    return 0
+
+
+@numba.njit(cache=True)
+def _apply_dense(state, diag, r, z):  # pragma: no cover - compiled
+    z[:] = np.dot(state[0], r)
+
+
+@numba.njit(cache=True)
+def _apply_dense32(state, diag, r, z):  # pragma: no cover - compiled
+    r32 = state[1]
+    for i in range(r.size):
+        r32[i] = r[i]
+    z[:] = np.dot(state[0], r32)
+
+
+@numba.njit(cache=True)
+def _apply_chol(state, diag, r, z):  # pragma: no cover - compiled
+    u, arg = state
+    z[:] = r
+    n, inc, up, tr, no = (
+        arg[0:].ctypes,
+        arg[1:].ctypes,
+        arg[2:].ctypes,
+        arg[3:].ctypes,
+        arg[4:].ctypes,
+    )
+    _dtrsv(up, tr, no, n, u.ctypes, n, z.ctypes, inc)  # U^T w = r
+    _dtrsv(up, no, no, n, u.ctypes, n, z.ctypes, inc)  # U z = w
+
+
+@numba.njit(cache=True)
+def _apply_jacobi(state, diag, r, z):  # pragma: no cover - compiled
+    for i in range(r.size):
+        z[i] = r[i] / diag[i]
+
+
+@numba.njit(cache=True, inline="always")
+def _upu(p, a, b, c, e):  # pragma: no cover - compiled
+    """(e_a - e_b)^T P (e_c - e_e) with -1 marking an electrode end (no entry)."""
+    out = 0.0
+    if a >= 0 and c >= 0:
+        out += p[a, c]
+    if a >= 0 and e >= 0:
+        out -= p[a, e]
+    if b >= 0 and c >= 0:
+        out -= p[b, c]
+    if b >= 0 and e >= 0:
+        out += p[b, e]
+    return out
+
+
+@numba.njit(cache=True)
+def _prepare_lowrank(state, g, fa, fb):  # pragma: no cover - compiled
+    p, g0, slot, members, ua, ub, gram, lu, piv, d, _t, meta, tol, iarg = state
+    m, cap = meta[0], meta[1]
+    tau = tol[0]
+    for k in range(g.size):
+        if m < cap and slot[k] < 0 and abs(g[k] - g0[k]) > tau * g0[k]:
+            slot[k] = m
+            members[m] = k
+            ua[m], ub[m] = fa[k], fb[k]
+            for j in range(m + 1):
+                val = _upu(p, ua[m], ub[m], ua[j], ub[j])
+                gram[m, j] = val
+                gram[j, m] = val
+            m += 1
+    meta[0] = m
+    if m == 0:
+        return 0
+    for i in range(m):
+        d[i] = g[members[i]] - g0[members[i]]
+    for i in range(m):
+        for j in range(m):
+            lu[i, j] = d[i] * gram[i, j]
+        lu[i, i] += 1.0
+    mm = np.array([m], dtype=np.int32)
+    _dgetrf(mm.ctypes, mm.ctypes, lu.ctypes, iarg[2:].ctypes, piv.ctypes, iarg[0:].ctypes)
+    return 1 if iarg[0] != 0 else 0
+
+
+@numba.njit(cache=True)
+def _apply_lowrank(state, diag, r, z):  # pragma: no cover - compiled
+    p, _g0, _slot, _members, ua, ub, _gram, lu, piv, d, t, meta, _tol, iarg = state
+    z[:] = np.dot(p, r)
+    m = meta[0]
+    if m == 0:
+        return
+    for i in range(m):
+        ya = z[ua[i]] if ua[i] >= 0 else 0.0
+        yb = z[ub[i]] if ub[i] >= 0 else 0.0
+        t[i] = d[i] * (ya - yb)
+    mm = np.array([m], dtype=np.int32)
+    # lu holds the factors of (I + D G)^T in Fortran terms: solve with its transpose.
+    _dgetrs(
+        iarg[3:].ctypes,
+        mm.ctypes,
+        iarg[1:].ctypes,
+        lu.ctypes,
+        iarg[2:].ctypes,
+        piv.ctypes,
+        t.ctypes,
+        iarg[2:].ctypes,
+        iarg[0:].ctypes,
+    )
+    n_f = z.size
+    for i in range(m):
+        c = t[i]
+        if ua[i] >= 0:
+            row = p[ua[i]]
+            for j in range(n_f):
+                z[j] -= c * row[j]
+        if ub[i] >= 0:
+            row = p[ub[i]]
+            for j in range(n_f):
+                z[j] += c * row[j]
+
+
+APPLY = {
+    "chol": _apply_chol,
+    "lowrank": _apply_lowrank,
+    "dense": _apply_dense,
+    "dense32": _apply_dense32,
+    "jacobi": _apply_jacobi,
+}
+"""``apply(state, diag, r, z)`` kernels by name."""
+
+PREPARE = {kind: (_prepare_lowrank if kind == "lowrank" else _prepare_none) for kind in KINDS}
+"""``prepare(state, g, fa, fb)`` kernels by name."""
