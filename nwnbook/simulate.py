@@ -36,7 +36,7 @@ from .network import NanowireNetwork
 
 __all__ = ["Record", "SimulationResult", "Simulator", "SolverOptions", "default_drive", "simulate"]
 
-_DENSE_MAX_FREE = 2500
+_DENSE_MAX_FREE = 750
 # Refresh cost of each preconditioner in PCG iterations per free node, measured at 474
 # free nodes: Cholesky 1.3-1.9 ms vs ~57 us an iteration; inverse 4.6-5.7 ms vs ~45 us.
 _REFRESH_FACTOR = {
@@ -55,7 +55,7 @@ class SolverOptions:
     Parameters
     ----------
     preconditioner : {"auto", "chol", "lowrank", "dense", "dense32", "jacobi"}
-        See :mod:`nwnbook.preconditioners`. ``auto`` picks ``chol`` up to 2,500 free
+        See :mod:`nwnbook.preconditioners`. ``auto`` picks ``chol`` up to 750 free
         nodes and ``jacobi`` above.
     vtol : float
         Stop when the estimated voltage error is at most ``vtol`` times the largest
