@@ -194,7 +194,7 @@ def run_benchmark(
     compare_steps: int = 10,
     dt: float = 0.05,
     seed: int = 0,
-    preconditioners=("chol", "lowrank", "dense", "jacobi"),
+    preconditioners=("chol32", "chol", "lowrank", "dense", "jacobi"),
     processes: int = 2,
     progress=print,
 ) -> dict:

@@ -78,6 +78,8 @@ def _cmd_simulate(args) -> int:
     net = _load_network(args)
     inputs, ground = choose_electrodes(net.n_nodes, args.inputs, args.electrode_seed)
     if args.drive is not None:
+        if not args.drive.exists():
+            raise ValueError(f"--drive {args.drive}: no such file")
         drive = np.load(args.drive)
         if drive.ndim == 1:
             drive = np.repeat(drive[:, None], args.inputs, axis=1)
@@ -180,6 +182,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="save the network (.npz)")
     p.set_defaults(func=_cmd_network)
 
+    from .preconditioners import KINDS
+
     p = sub.add_parser("simulate", help="drive a network and save the run (.npz)")
     _network_args(p)
     p.add_argument("--steps", type=_positive_int, default=200, help="input values, default 200")
@@ -201,7 +205,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--solver",
         default="auto",
-        choices=["auto", "chol", "lowrank", "dense", "dense32", "jacobi"],
+        choices=["auto", *KINDS],
     )
     p.add_argument(
         "--decay-stops-at-zero",

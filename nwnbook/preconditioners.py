@@ -8,6 +8,9 @@ time loop when it pays (:class:`nwnbook.simulate.SolverOptions`):
 
 ``chol``
     Cholesky factor ``A0 = U^T U`` (LAPACK ``potrf``); applied by two BLAS ``trsv``.
+``chol32``
+    The same factor computed and applied in float32 (``spotrf``, ``strsv``): half the
+    memory traffic; CG and its error estimate stay in float64.
 ``dense``
     Explicit inverse ``P = A0^-1`` (``potrf`` + ``potri``); applied by one ``gemv``.
 ``dense32``
@@ -49,16 +52,22 @@ __all__ = ["APPLY", "KINDS", "PREPARE", "build"]
 
 # BLAS/LAPACK from SciPy, bound by symbol name so that the compiled kernels stay
 # cacheable (the addresses are registered afresh in every process).
-for _lib, _name in (("blas", "dtrsv"), ("lapack", "dgetrf"), ("lapack", "dgetrs")):
+for _lib, _name in (
+    ("blas", "dtrsv"),
+    ("blas", "strsv"),
+    ("lapack", "dgetrf"),
+    ("lapack", "dgetrs"),
+):
     llvm.add_symbol(
         f"nwnbook_{_name}", get_cython_function_address(f"scipy.linalg.cython_{_lib}", _name)
     )
 _VP = types.voidptr
 _dtrsv = types.ExternalFunction("nwnbook_dtrsv", types.void(*[_VP] * 8))
+_strsv = types.ExternalFunction("nwnbook_strsv", types.void(*[_VP] * 8))
 _dgetrf = types.ExternalFunction("nwnbook_dgetrf", types.void(*[_VP] * 6))
 _dgetrs = types.ExternalFunction("nwnbook_dgetrs", types.void(*[_VP] * 9))
 
-KINDS = ("chol", "lowrank", "dense", "dense32", "jacobi")
+KINDS = ("chol", "chol32", "lowrank", "dense", "dense32", "jacobi")
 """Names of the preconditioners."""
 
 
@@ -112,12 +121,17 @@ def build(
     if kind == "jacobi":
         return (np.zeros(1),)
     lff = reduced_laplacian(g, edges, n_nodes, free)
-    if kind == "chol":
-        c, info = scipy.linalg.lapack.dpotrf(lff.T, lower=False, overwrite_a=True)
+    if kind in ("chol", "chol32"):
+        potrf = scipy.linalg.lapack.dpotrf if kind == "chol" else scipy.linalg.lapack.spotrf
+        a = lff.T if kind == "chol" else lff.T.astype(np.float32, order="F")
+        c, info = potrf(a, lower=False, overwrite_a=True)
         if info != 0:
             raise np.linalg.LinAlgError(f"L_ff is not positive definite (potrf info {info})")
         # c.T is C-contiguous and its memory is U in Fortran order, as trsv reads it.
-        return (c.T, np.array([n_f, 1, ord("U"), ord("T"), ord("N")], dtype=np.int32))
+        args = np.array([n_f, 1, ord("U"), ord("T"), ord("N")], dtype=np.int32)
+        if kind == "chol":
+            return (c.T, args)
+        return (c.T, args, np.zeros(n_f, dtype=np.float32))
     inv = _inverse(lff)
     if kind == "dense":
         return (inv,)
@@ -177,6 +191,24 @@ def _apply_chol(state, diag, r, z):  # pragma: no cover - compiled
     )
     _dtrsv(up, tr, no, n, u.ctypes, n, z.ctypes, inc)  # U^T w = r
     _dtrsv(up, no, no, n, u.ctypes, n, z.ctypes, inc)  # U z = w
+
+
+@numba.njit(cache=True)
+def _apply_chol32(state, diag, r, z):  # pragma: no cover - compiled
+    u, arg, w = state
+    for i in range(r.size):
+        w[i] = r[i]
+    n, inc, up, tr, no = (
+        arg[0:].ctypes,
+        arg[1:].ctypes,
+        arg[2:].ctypes,
+        arg[3:].ctypes,
+        arg[4:].ctypes,
+    )
+    _strsv(up, tr, no, n, u.ctypes, n, w.ctypes, inc)
+    _strsv(up, no, no, n, u.ctypes, n, w.ctypes, inc)
+    for i in range(r.size):
+        z[i] = w[i]
 
 
 @numba.njit(cache=True)
@@ -268,6 +300,7 @@ def _apply_lowrank(state, diag, r, z):  # pragma: no cover - compiled
 
 APPLY = {
     "chol": _apply_chol,
+    "chol32": _apply_chol32,
     "lowrank": _apply_lowrank,
     "dense": _apply_dense,
     "dense32": _apply_dense32,

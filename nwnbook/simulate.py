@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numba
 import numpy as np
@@ -41,6 +41,7 @@ _DENSE_MAX_FREE = 750
 # free nodes: Cholesky 1.3-1.9 ms vs ~57 us an iteration; inverse 4.6-5.7 ms vs ~45 us.
 _REFRESH_FACTOR = {
     "chol": 1 / 16,
+    "chol32": 1 / 24,
     "lowrank": 1 / 4,
     "dense": 1 / 4,
     "dense32": 1 / 4,
@@ -54,8 +55,8 @@ class SolverOptions:
 
     Parameters
     ----------
-    preconditioner : {"auto", "chol", "lowrank", "dense", "dense32", "jacobi"}
-        See :mod:`nwnbook.preconditioners`. ``auto`` picks ``chol`` up to 750 free
+    preconditioner : {"auto", "chol", "chol32", "lowrank", "dense", "dense32", "jacobi"}
+        See :mod:`nwnbook.preconditioners`. ``auto`` picks ``chol32`` up to 750 free
         nodes and ``jacobi`` above.
     vtol : float
         Stop when the estimated voltage error is at most ``vtol`` times the largest
@@ -116,7 +117,7 @@ class SolverOptions:
         """The preconditioner actually used for ``n_free`` free nodes."""
         if self.preconditioner != "auto":
             return self.preconditioner
-        return "chol" if n_free <= _DENSE_MAX_FREE else "jacobi"
+        return "chol32" if n_free <= _DENSE_MAX_FREE else "jacobi"
 
 
 @dataclass(frozen=True)
@@ -173,7 +174,6 @@ class SimulationResult:
     network_conductance: np.ndarray
     iterations: np.ndarray
     refactors: int = 0
-    extra: dict = field(default_factory=dict)
 
     @property
     def time(self) -> np.ndarray:
@@ -428,7 +428,8 @@ class Simulator:
                 self._refresh_preconditioner()
 
 
-_DONE, _REFACTOR, _NOT_CONVERGED = 0, 1, 2
+_DONE, _REFRESH, _NOT_CONVERGED = 0, 1, 2
+"""Status codes of the compiled loop: finished; refresh the preconditioner; not converged."""
 
 
 def _check_substeps(n: int, name: str = "substeps") -> int:
@@ -548,10 +549,10 @@ def _run_steps(
         for k in range(ground.size):
             v[ground[k]] = 0.0
         if prepare_pc(pc, g, fa, fb) != 0:
-            return s, 1
+            return s, _REFRESH
         its = pcg_solve(v, g, ea, eb, fa, fb, free_idx, apply_pc, pc, vtol * scale, max_iter, work)
         if its < 0:
-            return s, 2
+            return s, _NOT_CONVERGED
         if want_probe:
             for k in range(n_in):
                 v_probe[inputs[k]] = 1.0
@@ -561,7 +562,7 @@ def _run_steps(
                 v_probe, g, ea, eb, fa, fb, free_idx, apply_pc, pc, vtol, max_iter, work
             )
             if pits < 0:
-                return s, 2
+                return s, _NOT_CONVERGED
             current = 0.0
             for k in range(g.size):
                 current += (
@@ -584,8 +585,8 @@ def _run_steps(
         if refreshable and its > 2:
             excess[0] += its - 2
             if excess[0] >= refresh_cost:
-                return s + 1, 1
-    return total, 0
+                return s + 1, _REFRESH
+    return total, _DONE
 
 
 @numba.njit(cache=True, inline="always")
