@@ -14,10 +14,15 @@ The whole loop runs in one compiled kernel; a closed-loop run calls it once per 
 value and asks a feedback function for the next electrode voltages (it sees only the
 recorded readout, never a true signal).
 
-The solver reuses an explicit inverse of ``L_ff`` at a recent set of conductances as
-the PCG preconditioner and refreshes it by a rent-or-buy rule on the iteration counts
-(``SolverOptions.refactor_cost``), so most steps cost a few sparse and dense
-mat-vecs; ``g`` is re-evaluated only for junctions whose state changed.
+The Kirchhoff solve is preconditioned conjugate gradients with a preconditioner built
+from ``L_ff`` at a recent set of conductances (:mod:`nwnbook.preconditioners`; by
+default a float32 Cholesky factor), refreshed by a rent-or-buy rule on the iteration
+counts (``SolverOptions.refactor_cost``): most steps cost a few sparse mat-vecs and
+triangular solves. ``g`` is re-evaluated only for junctions whose state changed.
+
+Measured cost model at 500 nodes with switching activity (``chol32``): ~60 us for the
+residual and first preconditioner application, ~50 us for the junction updates, ~53 us
+per CG iteration (3-5 per step) and ~1 ms per refresh (every ~20 steps).
 """
 
 from __future__ import annotations
@@ -357,9 +362,13 @@ class Simulator:
             bar.update(1)
             if k + 1 < n_inputs:
                 readout = rec.node_voltages[rec.row - substeps : rec.row]
-                volts = self._check_drive(
-                    np.asarray(feedback(k, readout), dtype=np.float64)[None, :]
-                )
+                nxt = np.asarray(feedback(k, readout), dtype=np.float64)
+                if nxt.shape != (self.inputs.size,) or not np.all(np.isfinite(nxt)):
+                    raise ValueError(
+                        f"feedback must return {self.inputs.size} finite voltages; at input "
+                        f"value {k} it returned shape {nxt.shape}: {nxt.ravel()[:5]}"
+                    )
+                volts = nxt[None, :]
         bar.close()
         return rec.result(drive, substeps)
 

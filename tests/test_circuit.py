@@ -122,7 +122,7 @@ def test_bad_electrodes_are_refused_by_name(inputs, ground, message):
 
 def test_lowrank_correction_inverts_the_changed_matrix_exactly(small_network):
     net = small_network
-    inputs, ground, g0, _, free = _setup(net, seed=4)
+    _, _, g0, _, free = _setup(net, seed=4)
     pos = -np.ones(net.n_nodes, dtype=np.int64)
     pos[free] = np.arange(free.size)
     fa, fb = pos[net.edges[:, 0]], pos[net.edges[:, 1]]

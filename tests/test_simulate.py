@@ -173,3 +173,9 @@ def test_bad_initial_state_is_refused(small_network):
     inputs, ground = choose_electrodes(small_network.n_nodes, 5, 0)
     with pytest.raises(ValueError, match="lambda0"):
         Simulator(small_network, inputs, ground, DT, lambda0=np.zeros(3))
+
+
+@pytest.mark.parametrize("bad", [np.full(4, 0.1), np.array([0.1, np.nan, 0, 0, 0])])
+def test_closed_loop_refuses_a_bad_feedback_value(small_network, bad):
+    with pytest.raises(ValueError, match="feedback must return 5 finite voltages"):
+        _sim(small_network).run_closed_loop(np.full(5, 0.3), 3, lambda k, r: bad)
