@@ -1,0 +1,138 @@
+"""Readout features (non-VN and virtual nodes) and the ridge readout with a skip connection.
+
+Paper Eq. 3–4: the prediction is ``y_hat(t) = W_out r(t) + u(t)``, so the readout learns
+the residual ``y(t) - u(t)``, with
+
+.. math::
+
+    W_\\mathrm{out} = Y R^\\top (R R^\\top + \\lambda I)^{-1}
+
+for features ``R`` (d x N) and residual targets ``Y`` (1 x N). It is solved from the
+normal equations by a Cholesky factorisation (``d <= N``) or in its dual form
+``Y (R^T R + lambda I)^{-1} R^T`` (``d > N``, e.g. 20 virtual nodes x 452 readout
+nodes from 1,000 samples); never with an explicit inverse. When the system is not
+numerically positive definite (tiny ``lambda``), the equivalent augmented least-squares
+problem is solved instead.
+
+Features:
+
+- **non-VN**: the voltages (V) of the readout nodes at the single simulated step of
+  each input value;
+- **VN**: each input value is held for ``n_virtual`` sub-steps of ``dt = T / n_virtual``;
+  the features are the voltages of the ``N_r,VN`` readout nodes at every sub-step,
+  ``20 N_r,VN`` values per input.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+
+__all__ = ["RidgeReadout", "fit_ridge", "select_readout_nodes", "vn_features"]
+
+
+def select_readout_nodes(candidates: np.ndarray, n_readout: int, seed: int) -> np.ndarray:
+    """A seeded, sorted choice of ``n_readout`` nodes among ``candidates``."""
+    candidates = np.asarray(candidates)
+    if not (1 <= n_readout <= candidates.size):
+        raise ValueError(
+            f"n_readout must lie in [1, {candidates.size}] (the free nodes), got {n_readout!r}"
+        )
+    rng = np.random.default_rng(seed)
+    return np.sort(rng.choice(candidates, size=n_readout, replace=False))
+
+
+def vn_features(voltages: np.ndarray, n_virtual: int) -> np.ndarray:
+    """Group the sub-step voltages of each input value into one feature row.
+
+    Parameters
+    ----------
+    voltages : numpy.ndarray, shape (S * n_virtual, R)
+    n_virtual : int
+
+    Returns
+    -------
+    numpy.ndarray, shape (S, n_virtual * R)
+        Row ``m`` holds sub-steps ``0..n_virtual-1`` of input ``m``, node-major within
+        each sub-step.
+    """
+    v = np.asarray(voltages)
+    if v.ndim != 2 or v.shape[0] % n_virtual:
+        raise ValueError(f"voltages must have shape (S * {n_virtual}, R), got {v.shape}")
+    return v.reshape(v.shape[0] // n_virtual, n_virtual * v.shape[1])
+
+
+@dataclass(frozen=True)
+class RidgeReadout:
+    """A fitted linear readout: ``y_hat = features @ weights + bias + skip``.
+
+    Attributes
+    ----------
+    weights : numpy.ndarray, shape (d,)
+    bias : float
+        0 unless fitted with ``bias=True`` (unpenalised intercept).
+    ridge : float
+        The regularisation ``lambda``.
+    solver : str
+        ``"cholesky-primal"``, ``"cholesky-dual"`` or ``"lstsq"``.
+    """
+
+    weights: np.ndarray
+    bias: float
+    ridge: float
+    solver: str
+
+    def predict(self, features: np.ndarray, skip: np.ndarray | float) -> np.ndarray:
+        """Eq. 3: ``features @ W_out + bias + skip``; features (N, d) or (d,)."""
+        return np.asarray(features) @ self.weights + self.bias + skip
+
+
+def fit_ridge(
+    features: np.ndarray, targets: np.ndarray, skip: np.ndarray, ridge: float, bias: bool = False
+) -> RidgeReadout:
+    """Fit Eq. 4 on the residual ``targets - skip``.
+
+    Parameters
+    ----------
+    features : numpy.ndarray, shape (N, d)
+    targets : numpy.ndarray, shape (N,)
+        The values to predict, ``y(t)``.
+    skip : numpy.ndarray, shape (N,)
+        The skip-connection input ``u(t)``.
+    ridge : float
+        ``lambda`` >= 0 (0 only if the system is well posed).
+    bias : bool
+        Fit an unpenalised intercept (by centring).
+    """
+    x = np.asarray(features, dtype=np.float64)
+    y = np.asarray(targets, dtype=np.float64) - np.asarray(skip, dtype=np.float64)
+    if x.ndim != 2 or y.shape != (x.shape[0],):
+        raise ValueError(f"features (N, d) and targets (N,) must agree, got {x.shape}, {y.shape}")
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
+        raise ValueError("features and targets must be finite")
+    if not (np.isfinite(ridge) and ridge >= 0):
+        raise ValueError(f"ridge (lambda) must be a finite number >= 0, got {ridge!r}")
+    x_mean = x.mean(axis=0) if bias else np.zeros(x.shape[1])
+    y_mean = float(y.mean()) if bias else 0.0
+    xc, yc = x - x_mean, y - y_mean
+    n, d = xc.shape
+    try:
+        if d <= n:
+            gram = xc.T @ xc
+            gram[np.diag_indices(d)] += ridge
+            w = scipy.linalg.cho_solve(scipy.linalg.cho_factor(gram), xc.T @ yc)
+            solver = "cholesky-primal"
+        else:
+            gram = xc @ xc.T
+            gram[np.diag_indices(n)] += ridge
+            w = xc.T @ scipy.linalg.cho_solve(scipy.linalg.cho_factor(gram), yc)
+            solver = "cholesky-dual"
+    except np.linalg.LinAlgError:
+        aug = np.vstack([xc, np.sqrt(ridge) * np.eye(d)])
+        w = scipy.linalg.lstsq(aug, np.concatenate([yc, np.zeros(d)]))[0]
+        solver = "lstsq"
+    return RidgeReadout(
+        weights=w, bias=y_mean - float(x_mean @ w), ridge=float(ridge), solver=solver
+    )

@@ -1,0 +1,80 @@
+"""Metrics against hand-computed values."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from nwnbook.metrics import (
+    JS_MAX,
+    accuracy,
+    delay_embed,
+    floors,
+    js_distance,
+    normalised_psd,
+    nrmse,
+    valid_prediction_time,
+)
+
+
+def test_nrmse_divides_rmse_by_the_true_range():
+    y = np.array([0.0, 1.0, 2.0, 3.0])
+    p = np.array([0.0, 1.0, 2.0, 5.0])
+    assert nrmse(y, p) == pytest.approx(np.sqrt(4 / 4) / 3)
+    assert accuracy(y, p) == pytest.approx(1 - 1 / 3)
+
+
+def test_nrmse_of_a_constant_truth_is_refused():
+    with pytest.raises(ValueError, match="constant"):
+        nrmse(np.ones(5), np.zeros(5))
+
+
+def test_identical_spectra_have_zero_js_distance():
+    y = np.sin(np.arange(500) * 0.2) + 0.1 * np.cos(np.arange(500) * 0.05)
+    assert js_distance(y, y) == pytest.approx(0.0, abs=1e-7)
+
+
+def test_constant_prediction_gets_the_largest_distance():
+    y = np.sin(np.arange(500) * 0.2)
+    assert js_distance(y, np.full(500, 0.3)) == JS_MAX
+    assert JS_MAX == pytest.approx(np.sqrt(np.log(2)))
+
+
+def test_js_distance_is_bounded_and_symmetric():
+    rng = np.random.default_rng(0)
+    a, b = rng.normal(size=500), np.sin(np.arange(500) * 0.3)
+    d = js_distance(a, b)
+    assert 0 < d <= JS_MAX
+    assert d == pytest.approx(js_distance(b, a))
+
+
+def test_normalised_psd_sums_to_one():
+    f, p = normalised_psd(np.sin(np.arange(600) * 0.4))
+    assert p.sum() == pytest.approx(1.0)
+    assert f[np.argmax(p)] == pytest.approx(0.4 / (2 * np.pi), abs=1 / 256)
+
+
+def test_valid_prediction_time_counts_steps_before_the_threshold():
+    y = np.linspace(0, 1, 10)
+    p = y.copy()
+    p[6:] += 0.5
+    assert valid_prediction_time(y, p, threshold=0.2) == 6
+    assert valid_prediction_time(y, y) == 10
+
+
+def test_delay_embedding_pairs_lagged_values():
+    e = delay_embed(np.arange(10.0), lag=3, dim=2)
+    assert e.shape == (7, 2)
+    np.testing.assert_array_equal(e[0], [3.0, 0.0])
+
+
+def test_floors_are_the_trivial_predictors():
+    y = np.array([0.0, 2.0, 4.0])
+    fl = floors(y, train_mean=2.0, last_value=0.0)
+    assert fl["mean"] == pytest.approx(1 - np.sqrt(8 / 3) / 4)
+    assert fl["last_value"] == pytest.approx(1 - np.sqrt(20 / 3) / 4)
+
+
+def test_mismatched_windows_are_refused():
+    with pytest.raises(ValueError, match="same length"):
+        nrmse(np.zeros(3), np.zeros(4))
