@@ -86,8 +86,9 @@ def normalised_psd(y: np.ndarray, nperseg: int = PSD_NPERSEG) -> tuple[np.ndarra
         detrend="constant",
         scaling="density",
     )
-    total = p.sum()
-    return f, (p / total if total > 0 else np.zeros_like(p))
+    if np.ptp(y) <= 1e-12 * max(1.0, float(np.abs(y).max())):
+        return f, np.zeros_like(p)  # constant up to rounding: no spectrum
+    return f, p / p.sum()
 
 
 def js_distance(y_true: np.ndarray, y_pred: np.ndarray, nperseg: int = PSD_NPERSEG) -> float:
