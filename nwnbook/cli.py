@@ -171,6 +171,64 @@ def _cmd_bench(args) -> int:
     return 0
 
 
+_OVERRIDES = {
+    "alpha": float,
+    "ridge": float,
+    "t_train": int,
+    "dt": float,
+    "period": float,
+    "n_readout": int,
+    "n_virtual": int,
+    "scheme": str,
+    "normalisation": str,
+    "washout": int,
+    "horizon": int,
+    "n_nodes": int,
+    "network_seed": int,
+    "electrode_seed": int,
+    "weight_seed": int,
+}
+
+
+def _cmd_predict(args) -> int:
+    from dataclasses import replace
+
+    from .experiment import preset, run_experiment
+    from .provenance import provenance
+
+    config = preset(args.method, args.tau, args.preset).with_seed(args.seed)
+    changes = {k: getattr(args, k) for k in _OVERRIDES if getattr(args, k) is not None}
+    if args.bias:
+        changes["bias"] = True
+    config = replace(config, **changes)
+    result = run_experiment(config, progress=not args.quiet)
+    record = {**result.to_json(), "preset": args.preset}
+    info = provenance(config.to_dict(), preset=args.preset)
+    if args.out:
+        record["file"] = str(result.save(args.out, provenance=info))
+    record["provenance"] = info
+    if args.json:
+        print(json.dumps(record, indent=2))
+    else:
+        m = result.metrics
+        print(f"{args.method} tau={args.tau} seed={args.seed} ({args.preset} preset)")
+        for key in (
+            "accuracy_100",
+            "floor_mean_accuracy_100",
+            "floor_last_value_accuracy_100",
+            "train_accuracy",
+            "nrmse_500",
+            "js_500",
+            "js_500_calibration",
+            "valid_steps",
+            "diverged",
+        ):
+            if key in m:
+                print(f"  {key:32s} {m[key]}")
+        print(f"  wall_s                           {result.info['wall_s']:.1f}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The ``nwnbook`` argument parser."""
     parser = argparse.ArgumentParser(prog="nwnbook", description=__doc__)
@@ -215,6 +273,30 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="save the run (.npz)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_simulate)
+
+    p = sub.add_parser("predict", help="train a readout and predict Mackey-Glass autonomously")
+    p.add_argument("--method", choices=["nonvn", "vn"], default="nonvn")
+    p.add_argument("--tau", type=int, choices=[18, 21], default=18)
+    p.add_argument(
+        "--seed",
+        type=_nonneg_int,
+        default=0,
+        help="realisation: network, electrode and weight seeds (default 0)",
+    )
+    p.add_argument(
+        "--preset",
+        choices=["default", "paper"],
+        default="default",
+        help="hyperparameters: this project's defaults or the paper's (section 2.5)",
+    )
+    for name, kind in _OVERRIDES.items():
+        flag = "--" + name.replace("_", "-")
+        p.add_argument(flag, type=kind, default=None, help=f"override {name}")
+    p.add_argument("--bias", action="store_true", help="fit an unpenalised readout intercept")
+    p.add_argument("--json", action="store_true", help="print everything as JSON")
+    p.add_argument("--out", type=Path, help="save trajectories and metrics (.npz)")
+    p.add_argument("--quiet", action="store_true", help="no progress bars")
+    p.set_defaults(func=_cmd_predict)
 
     p = sub.add_parser("bench", help="simulator speed against the dense MNA reference")
     p.add_argument("--sizes", type=_positive_int, nargs="+", default=[250, 500, 1000, 2000, 5000])

@@ -59,3 +59,47 @@ def test_simulate_writes_a_file_that_rechecks_kirchhoff(tmp_path, capsys):
 def test_bad_arguments_exit_with_a_clear_message(capsys):
     assert main(["simulate", "--nodes", "60", "--inputs", "70", "--quiet"]) == 2
     assert "n_inputs + n_ground must be < n_nodes=60" in capsys.readouterr().err
+
+
+def test_predict_prints_metrics_configuration_and_provenance(tmp_path, capsys):
+    out = tmp_path / "pred.npz"
+    args = [
+        "predict",
+        "--method",
+        "nonvn",
+        "--tau",
+        "18",
+        "--seed",
+        "2",
+        "--n-nodes",
+        "60",
+        "--t-train",
+        "200",
+        "--washout",
+        "30",
+        "--horizon",
+        "500",
+        "--json",
+        "--quiet",
+        "--out",
+        str(out),
+    ]
+    assert main(args) == 0
+    rec = json.loads(capsys.readouterr().out)
+    assert {
+        "accuracy_100",
+        "nrmse_500",
+        "js_500",
+        "train_accuracy",
+        "valid_steps",
+        "diverged",
+    } <= set(rec["metrics"])
+    assert rec["config"]["network_seed"] == 2 and rec["config"]["t_train"] == 200
+    assert rec["info"]["wall_s"] > 0 and "git_commit" in rec["provenance"]
+    with np.load(out) as f:
+        assert f["y_true"].shape == f["y_pred"].shape == (500,)
+
+
+def test_predict_refuses_bad_overrides(capsys):
+    assert main(["predict", "--alpha", "-2", "--quiet"]) == 2
+    assert "alpha" in capsys.readouterr().err

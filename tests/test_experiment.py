@@ -1,0 +1,119 @@
+"""One experiment end to end on a small network: autonomy, divergence, determinism, I/O."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+import nwnbook.experiment as experiment
+from nwnbook.experiment import NRMSE_DIVERGED, ExperimentConfig, preset, run_experiment
+from nwnbook.metrics import JS_MAX
+
+SMALL = {"n_nodes": 60, "n_inputs": 5, "t_train": 300, "washout": 50, "horizon": 500}
+
+
+@pytest.fixture(scope="module")
+def nonvn_run():
+    return run_experiment(ExperimentConfig("nonvn", 18, alpha=0.5, ridge=1e-6, **SMALL))
+
+
+def test_result_has_every_metric_and_aligned_trajectories(nonvn_run):
+    m = nonvn_run.metrics
+    for key in (
+        "accuracy_100",
+        "nrmse_100",
+        "nrmse_500",
+        "js_500",
+        "js_500_calibration",
+        "train_accuracy",
+        "floor_mean_accuracy_100",
+        "floor_last_value_accuracy_100",
+        "valid_steps",
+        "valid_lyapunov_times",
+        "diverged",
+    ):
+        assert key in m
+    assert nonvn_run.y_true.shape == nonvn_run.y_pred.shape == (500,)
+    assert nonvn_run.y_train_true.shape == nonvn_run.y_train_pred.shape == (300,)
+    assert all(np.isfinite(v) for v in m.values() if isinstance(v, float))
+
+
+def test_teacher_forced_training_fits_well(nonvn_run):
+    assert nonvn_run.metrics["train_accuracy"] > 0.9
+
+
+def test_closed_loop_never_reads_the_true_signal(monkeypatch, nonvn_run):
+    original = experiment.mackey_glass
+    m_total = SMALL["washout"] + SMALL["t_train"] + 1
+
+    def corrupted(n, params):
+        s = original(n, params)
+        raw = s.raw.copy()
+        garbage = np.random.default_rng(9).uniform(5.0, 9.0, raw.size - m_total)
+        raw[m_total:] = garbage  # everything after training is replaced
+        return type(s)(raw=raw, centred=raw - s.mean, mean=s.mean, params=s.params)
+
+    monkeypatch.setattr(experiment, "mackey_glass", corrupted)
+    again = run_experiment(nonvn_run.config)
+    np.testing.assert_array_equal(again.y_pred, nonvn_run.y_pred)
+
+
+def test_same_configuration_gives_the_same_run(nonvn_run):
+    again = run_experiment(nonvn_run.config)
+    np.testing.assert_array_equal(again.y_pred, nonvn_run.y_pred)
+
+
+def test_a_diverging_run_is_flagged_and_scored_worst():
+    cfg = ExperimentConfig("nonvn", 18, alpha=0.5, ridge=1e-6, divergence_bound=1e-3, **SMALL)
+    r = run_experiment(cfg)
+    assert r.metrics["diverged"] and r.metrics["diverged_at"] == 0
+    assert r.metrics["nrmse_100"] == NRMSE_DIVERGED and r.metrics["js_500"] == JS_MAX
+    assert np.all(np.isfinite(r.y_pred))
+
+
+def test_vn_features_are_virtual_nodes_times_readout_nodes():
+    cfg = ExperimentConfig(
+        "vn", 18, alpha=0.5, ridge=1e-3, period=0.05, n_readout=12, **{**SMALL, "horizon": 120}
+    )
+    r = run_experiment(cfg)
+    assert r.info["n_features"] == 20 * 12
+    assert r.info["simulated_steps"] == 20 * (SMALL["washout"] + SMALL["t_train"] + 1 + 120)
+    assert "js_500" not in r.metrics  # horizon shorter than the long window
+
+
+def test_saved_file_recomputes_the_metrics(tmp_path, nonvn_run):
+    path = nonvn_run.save(tmp_path / "run.npz", provenance={"command": "test"})
+    with np.load(path) as f:
+        rec = json.loads(str(f["result_json"]))
+        err = f["y_pred"][:100] - f["y_true"][:100]
+        span = np.ptp(f["y_true"][:100])
+    assert np.sqrt(np.mean(err**2)) / span == pytest.approx(rec["metrics"]["nrmse_100"])
+
+
+def test_paper_presets_carry_the_papers_hyperparameters():
+    assert preset("nonvn", 18, "paper").t_train == 32616
+    assert preset("vn", 21, "paper").alpha == 1.794
+    assert preset("vn", 18, "paper").sim_dt == pytest.approx(2.875e-3)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"method": "esn"}, "method"),
+        ({"t_train": 5}, "t_train"),
+        ({"dt": 0.0}, "dt"),
+        ({"method": "vn", "n_readout": 480}, "n_readout must lie in"),
+        ({"alpha": -1}, "alpha"),
+        ({"ridge": float("nan")}, "ridge"),
+    ],
+)
+def test_bad_configurations_are_refused_by_name(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        ExperimentConfig(**kwargs)
+
+
+def test_unknown_preset_is_refused():
+    with pytest.raises(ValueError, match="tau"):
+        preset("nonvn", 17)
