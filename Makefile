@@ -29,11 +29,11 @@ $(VENV)/.stamp-book: pyproject.toml constraints.txt | $(BIN)/python
 	touch $@
 
 test: $(VENV)/.stamp-test
-	$(BIN)/ruff check nwnbook tests benchmarks
+	$(BIN)/ruff check nwnbook tests benchmarks studies
 	$(BIN)/python -m pytest
 
 lint: $(VENV)/.stamp-test
-	$(BIN)/ruff check nwnbook tests benchmarks
+	$(BIN)/ruff check nwnbook tests benchmarks studies
 
 book: $(VENV)/.stamp-book
 	NWNBOOK_PROFILE=$(PROFILE) $(BIN)/jupyter-book build . --path-output $(BOOK_OUT) -n -W --keep-going

@@ -1,0 +1,135 @@
+"""Many runs at once: a configuration over realisations, in parallel, summarised.
+
+Realisations are seeds of the network, the electrodes and the input weights together
+(:meth:`ExperimentConfig.with_seed`). Seeds are split by purpose so that nothing is
+reported on the seeds it was chosen on:
+
+- :data:`EXPLORATION_SEEDS` (100-199) for choosing defaults by hand,
+- :data:`EVALUATION_SEEDS` (1000 and up) for reported numbers.
+
+Workers are separate processes with one BLAS thread each (two-thread OpenBLAS is slower
+for these solves).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import multiprocessing as mp
+import os
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+
+import numpy as np
+
+from .experiment import ExperimentConfig, ExperimentResult, run_experiment
+
+__all__ = ["EVALUATION_SEEDS", "EXPLORATION_SEEDS", "run_many", "summarise", "write_table"]
+
+EXPLORATION_SEEDS = tuple(range(100, 200))
+EVALUATION_SEEDS = tuple(range(1000, 1100))
+
+SUMMARY_KEYS = (
+    "accuracy_100",
+    "nrmse_100",
+    "train_accuracy",
+    "train_nrmse",
+    "nrmse_500",
+    "js_500",
+    "js_500_calibration",
+    "floor_mean_accuracy_100",
+    "floor_last_value_accuracy_100",
+    "valid_steps",
+    "valid_lyapunov_times",
+)
+
+
+def _worker(config: ExperimentConfig) -> dict:
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(1):
+        result = run_experiment(config)
+    return _record(result)
+
+
+def _record(result: ExperimentResult) -> dict:
+    return {
+        "config": result.config.to_dict(),
+        "metrics": result.metrics,
+        "wall_s": result.info["wall_s"],
+        "solver": result.info["solver"],
+        "on_fraction_end": result.info["on_fraction_end"],
+    }
+
+
+def run_many(
+    configs: Sequence[ExperimentConfig], workers: int | None = None, progress: bool = True
+) -> list[dict]:
+    """Run every configuration; returns one record (config, metrics, wall time) each.
+
+    Parameters
+    ----------
+    configs : sequence of ExperimentConfig
+    workers : int, optional
+        Processes (default: the number of CPUs, at most ``len(configs)``); 1 runs inline.
+    progress : bool
+        tqdm bar over the runs.
+    """
+    from tqdm.auto import tqdm
+
+    configs = list(configs)
+    n = workers or min(len(configs), os.cpu_count() or 1)
+    if n < 1:
+        raise ValueError(f"workers must be >= 1, got {workers!r}")
+    bar = tqdm(total=len(configs), disable=not progress, desc="runs", unit="run")
+    out: list[dict] = []
+    if n == 1:
+        for c in configs:
+            out.append(_worker(c))
+            bar.update(1)
+    else:
+        with mp.get_context("spawn").Pool(n) as pool:
+            for rec in pool.imap(_worker, configs):
+                out.append(rec)
+                bar.update(1)
+    bar.close()
+    return out
+
+
+def summarise(records: Iterable[dict]) -> dict:
+    """Mean, s.d. (ddof 1 when n > 1), min and max of each metric, and the divergence count."""
+    recs = list(records)
+    out: dict = {"n": len(recs), "diverged": int(sum(r["metrics"]["diverged"] for r in recs))}
+    for key in SUMMARY_KEYS:
+        values = np.array([r["metrics"][key] for r in recs if key in r["metrics"]], float)
+        if values.size == 0:
+            continue
+        sd = float(values.std(ddof=1)) if values.size > 1 else 0.0
+        out[key] = {
+            "mean": float(values.mean()),
+            "sd": sd,
+            "min": float(values.min()),
+            "max": float(values.max()),
+        }
+    return out
+
+
+def write_table(rows: list[dict], path: str | Path) -> None:
+    """Write summary rows (flat dicts) as CSV and JSON next to each other."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.with_suffix(".json").write_text(json.dumps(rows, indent=2))
+    keys: list[str] = []
+    for r in rows:
+        keys += [k for k in r if k not in keys]
+    with path.with_suffix(".csv").open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=keys)
+        writer.writeheader()
+        for r in rows:
+            writer.writerow(
+                {
+                    k: (f"{v:.6g}" if isinstance(v, float) and math.isfinite(v) else v)
+                    for k, v in r.items()
+                }
+            )

@@ -1,0 +1,61 @@
+"""Hand exploration behind the defaults of ``nwnbook predict`` (issue 3).
+
+Runs a small grid per (method, tau) on exploration seeds (never the reported ones) and
+prints the settings ranked by mean autonomous accuracy over T = 100, with the
+predict-the-mean floor. Writes ``results/explore/<method>_tau<tau>.json``.
+
+Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python studies/explore_defaults.py [--seeds 3]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+from dataclasses import replace
+from pathlib import Path
+
+from nwnbook.evaluate import EXPLORATION_SEEDS, run_many, summarise
+from nwnbook.experiment import preset
+
+GRIDS = {
+    "nonvn": {"alpha": [0.2, 0.5, 1.0], "ridge": [1e-7, 1e-5, 1e-3]},
+    "vn": {"period": [0.05, 0.1], "alpha": [0.3, 1.0], "ridge": [1e-5, 1e-3, 1e-1]},
+}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--seeds", type=int, default=3)
+    parser.add_argument("--methods", nargs="+", default=["nonvn", "vn"])
+    parser.add_argument("--taus", nargs="+", type=int, default=[18, 21])
+    parser.add_argument("--out", type=Path, default=Path("results/explore"))
+    args = parser.parse_args()
+    seeds = EXPLORATION_SEEDS[: args.seeds]
+    args.out.mkdir(parents=True, exist_ok=True)
+    for method, tau in itertools.product(args.methods, args.taus):
+        grid = GRIDS[method]
+        settings = [
+            dict(zip(grid, values, strict=True)) for values in itertools.product(*grid.values())
+        ]
+        base = preset(method, tau)
+        configs = [replace(base, **s).with_seed(seed) for s in settings for seed in seeds]
+        records = run_many(configs)
+        rows = []
+        for k, s in enumerate(settings):
+            summary = summarise(records[k * len(seeds) : (k + 1) * len(seeds)])
+            rows.append({"setting": s, "summary": summary})
+        rows.sort(key=lambda r: -r["summary"]["accuracy_100"]["mean"])
+        (args.out / f"{method}_tau{tau}.json").write_text(json.dumps(rows, indent=2))
+        print(f"\n{method} tau={tau} (seeds {seeds[0]}-{seeds[-1]})")
+        for r in rows:
+            a = r["summary"]["accuracy_100"]
+            f = r["summary"]["floor_mean_accuracy_100"]["mean"]
+            print(
+                f"  {r['setting']}  acc {a['mean']:.3f} +- {a['sd']:.3f}  floor {f:.3f}  "
+                f"diverged {r['summary']['diverged']}  js {r['summary']['js_500']['mean']:.3f}"
+            )
+
+
+if __name__ == "__main__":
+    main()
