@@ -193,16 +193,18 @@ PAPER_PRESETS: dict[tuple[str, int], ExperimentConfig] = {
 
 DEFAULTS: dict[tuple[str, int], ExperimentConfig] = {
     ("nonvn", 18): ExperimentConfig("nonvn", 18, alpha=0.5, ridge=1e-5, t_train=5000),
-    ("nonvn", 21): ExperimentConfig("nonvn", 21, alpha=1.0, ridge=1e-6, t_train=5000),
+    ("nonvn", 21): ExperimentConfig("nonvn", 21, alpha=1.0, ridge=1e-5, t_train=5000),
     ("vn", 18): ExperimentConfig(
-        "vn", 18, alpha=1.0, ridge=1e-3, t_train=1000, period=0.05, n_readout=450
+        "vn", 18, alpha=1.0, ridge=1e-5, t_train=1000, period=0.05, n_readout=450
     ),
     ("vn", 21): ExperimentConfig(
-        "vn", 21, alpha=1.0, ridge=1e-3, t_train=1000, period=0.05, n_readout=450
+        "vn", 21, alpha=0.3, ridge=1e-3, t_train=1000, period=0.1, n_readout=450
     ),
 }
-"""Defaults of ``nwnbook predict``: starting points from DESIGN 6.1's prototype ranges;
-see the book's reproduction notes for how they were checked."""
+"""Defaults of ``nwnbook predict``: the best mean accuracy (T = 100) of a 9-12 point grid
+per (method, tau) on exploration seeds 100-102, weighted centred input
+(``studies/explore_defaults.py``; 2026-12-14: non-VN 0.874 / 0.859, VN 0.849 / 0.825
+at tau 18 / 21 on those seeds). Reported numbers use other seeds."""
 
 
 def preset(method: str, tau: int, which: str = "default") -> ExperimentConfig:
