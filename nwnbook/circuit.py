@@ -255,15 +255,17 @@ def pcg_solve(
         for i in range(n_f):
             if abs(z[i]) > err:
                 err = abs(z[i])
-        if err <= tol:
-            return it
+        if not (rz >= 0.0) or err != err:
+            return -1  # NaN, or a preconditioner that is not positive definite
+        if err <= tol or rz == 0.0:
+            return it  # converged (rz == 0: the residual vanished, e.g. zero drive)
         if it == max_iter:
             break
         _lff_matvec(g, fa, fb, p, ap)
         pap = 0.0
         for i in range(n_f):
             pap += p[i] * ap[i]
-        if pap <= 0.0:
+        if not (pap > 0.0):
             break
         alpha = rz / pap
         for i in range(n_f):

@@ -193,7 +193,7 @@ _OVERRIDES = {
 def _cmd_predict(args) -> int:
     from dataclasses import replace
 
-    from .experiment import preset, run_experiment
+    from .experiment import HEADLINE_METRICS, preset, run_experiment
     from .provenance import provenance
 
     config = preset(args.method, args.tau, args.preset).with_seed(args.seed)
@@ -212,17 +212,7 @@ def _cmd_predict(args) -> int:
     else:
         m = result.metrics
         print(f"{args.method} tau={args.tau} seed={args.seed} ({args.preset} preset)")
-        for key in (
-            "accuracy_100",
-            "floor_mean_accuracy_100",
-            "floor_last_value_accuracy_100",
-            "train_accuracy",
-            "nrmse_500",
-            "js_500",
-            "js_500_calibration",
-            "valid_steps",
-            "diverged",
-        ):
+        for key in (*HEADLINE_METRICS, "diverged"):
             if key in m:
                 print(f"  {key:32s} {m[key]}")
         print(f"  wall_s                           {result.info['wall_s']:.1f}")

@@ -53,6 +53,17 @@ __all__ = [
 ]
 
 METHODS = ("nonvn", "vn")
+HEADLINE_METRICS = (
+    "accuracy_100",
+    "floor_mean_accuracy_100",
+    "floor_last_value_accuracy_100",
+    "train_accuracy",
+    "nrmse_500",
+    "js_500",
+    "js_500_calibration",
+    "valid_steps",
+)
+"""The metrics a report shows first (all are in ``ExperimentResult.metrics``)."""
 NRMSE_DIVERGED = 2.0
 """NRMSE given to a diverged run: above any bounded prediction's (|u| <= 2 max|u_train|)."""
 

@@ -65,7 +65,8 @@ class SolverOptions:
         nodes and ``jacobi`` above.
     vtol : float
         Stop when the estimated voltage error is at most ``vtol`` times the largest
-        electrode voltage magnitude (default 1e-12).
+        electrode voltage magnitude of this or the previous step, and at least
+        ``vtol`` x 1 uV (default 1e-12).
     refactor_cost : float or None
         Cost of refreshing the preconditioner, in PCG iterations. The loop refreshes it
         once the iterations beyond two per solve, summed since the last refresh, reach
@@ -437,6 +438,7 @@ class Simulator:
                 self._refresh_preconditioner()
 
 
+_V_FLOOR = 1e-6  # V: smallest voltage scale of the solver tolerance
 _DONE, _REFRESH, _NOT_CONVERGED = 0, 1, 2
 """Status codes of the compiled loop: finished; refresh the preconditioner; not converged."""
 
@@ -550,8 +552,13 @@ def _run_steps(
     for s in range(s0, total):
         row = row0 + s - s0
         volts = drive[s // substeps]
-        scale = 0.0
+        # Voltage scale of the error tolerance: the larger of this step's and the
+        # previous step's electrode voltages (the warm start's magnitude), at least 1 uV,
+        # so that a drive passing through 0 V does not ask for an error of ~0 V.
+        scale = _V_FLOOR
         for k in range(n_in):
+            if abs(v[inputs[k]]) > scale:
+                scale = abs(v[inputs[k]])
             v[inputs[k]] = volts[k]
             if abs(volts[k]) > scale:
                 scale = abs(volts[k])

@@ -19,7 +19,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from nwnbook.evaluate import EVALUATION_SEEDS, run_many, summarise, write_table
-from nwnbook.experiment import preset
+from nwnbook.experiment import HEADLINE_METRICS, preset
 from nwnbook.provenance import provenance
 
 
@@ -61,16 +61,7 @@ def main() -> None:
                 "diverged": s["diverged"],
                 **{
                     f"{key}_{stat}": s[key][stat]
-                    for key in (
-                        "accuracy_100",
-                        "floor_mean_accuracy_100",
-                        "floor_last_value_accuracy_100",
-                        "train_accuracy",
-                        "nrmse_500",
-                        "js_500",
-                        "js_500_calibration",
-                        "valid_steps",
-                    )
+                    for key in HEADLINE_METRICS
                     for stat in ("mean", "sd")
                 },
                 "summary": s,

@@ -179,3 +179,10 @@ def test_bad_initial_state_is_refused(small_network):
 def test_closed_loop_refuses_a_bad_feedback_value(small_network, bad):
     with pytest.raises(ValueError, match="feedback must return 5 finite voltages"):
         _sim(small_network).run_closed_loop(np.full(5, 0.3), 3, lambda k, r: bad)
+
+
+def test_zero_drive_after_switching_converges_to_zero_volts(small_network):
+    sim = _sim(small_network)
+    sim.run(np.full((50, 5), 0.8), record=Record(nodes=None))
+    res = sim.run(np.zeros((5, 5)))
+    np.testing.assert_allclose(res.node_voltages[-1], 0.0, atol=1e-14)
