@@ -30,11 +30,18 @@ def main() -> None:
     parser.add_argument("--methods", nargs="+", default=["nonvn", "vn"])
     parser.add_argument("--taus", nargs="+", type=int, default=[18, 21])
     parser.add_argument("--out", type=Path, default=Path("results/explore"))
+    parser.add_argument(
+        "--grid",
+        type=json.loads,
+        default=None,
+        help="JSON grid replacing the built-in one, e.g. '{\"alpha\": [1, 2]}'",
+    )
+    parser.add_argument("--tag", default="", help="suffix of the output file names")
     args = parser.parse_args()
     seeds = EXPLORATION_SEEDS[: args.seeds]
     args.out.mkdir(parents=True, exist_ok=True)
     for method, tau in itertools.product(args.methods, args.taus):
-        grid = GRIDS[method]
+        grid = args.grid or GRIDS[method]
         settings = [
             dict(zip(grid, values, strict=True)) for values in itertools.product(*grid.values())
         ]
@@ -46,7 +53,8 @@ def main() -> None:
             summary = summarise(records[k * len(seeds) : (k + 1) * len(seeds)])
             rows.append({"setting": s, "summary": summary})
         rows.sort(key=lambda r: -r["summary"]["accuracy_100"]["mean"])
-        (args.out / f"{method}_tau{tau}.json").write_text(json.dumps(rows, indent=2))
+        name = f"{method}_tau{tau}{args.tag}.json"
+        (args.out / name).write_text(json.dumps(rows, indent=2))
         print(f"\n{method} tau={tau} (seeds {seeds[0]}-{seeds[-1]})")
         for r in rows:
             a = r["summary"]["accuracy_100"]
