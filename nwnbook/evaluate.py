@@ -98,7 +98,8 @@ def run_many(
 
 
 def summarise(records: Iterable[dict]) -> dict:
-    """Mean, s.d. (ddof 1 when n > 1), min and max of each metric, and the divergence count."""
+    """Mean, s.d. (ddof 1 when n > 1), min, max and median of each metric, the divergence
+    count, and the accuracy over the runs that did not diverge (diverged runs score -1)."""
     recs = list(records)
     out: dict = {"n": len(recs), "diverged": int(sum(r["metrics"]["diverged"] for r in recs))}
     for key in SUMMARY_KEYS:

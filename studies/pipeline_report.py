@@ -81,16 +81,18 @@ def main() -> None:
         f"Evaluation seeds {seeds[0]}-{seeds[-1]}; git {info['git_commit']}; "
         f"wall {info['wall_s'] / 60:.1f} min.",
         "",
-        "| hyper-parameters | method | tau | scheme | accuracy T=100 | floor: mean | "
+        "| hyper-parameters | method | tau | scheme | accuracy T=100 | same, non-diverged | "
+        "floor: mean | "
         "floor: last value | train accuracy | NRMSE T=500 | JS T=500 | JS calibration | "
         "diverged |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         s = r["summary"]
         lines.append(
             f"| {r['hyperparameters']} | {r['method']} | {r['tau']} | {r['scheme']} | "
-            f"{_fmt(s, 'accuracy_100')} | {_fmt(s, 'floor_mean_accuracy_100')} | "
+            f"{_fmt(s, 'accuracy_100')} | {_fmt(s, 'accuracy_100_non_diverged')} | "
+            f"{_fmt(s, 'floor_mean_accuracy_100')} | "
             f"{_fmt(s, 'floor_last_value_accuracy_100')} | {_fmt(s, 'train_accuracy')} | "
             f"{_fmt(s, 'nrmse_500')} | {_fmt(s, 'js_500')} | {_fmt(s, 'js_500_calibration')} | "
             f"{r['diverged']}/{r['n']} |"

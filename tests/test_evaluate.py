@@ -24,6 +24,8 @@ def test_summary_reports_mean_sd_and_divergence_count():
     assert s["n"] == 3 and s["diverged"] == 1
     assert s["accuracy_100"]["mean"] == pytest.approx(np.mean([0.8, 0.9, -1.0]))
     assert s["accuracy_100"]["sd"] == pytest.approx(np.std([0.8, 0.9, -1.0], ddof=1))
+    assert s["accuracy_100_non_diverged"]["mean"] == pytest.approx(0.85)
+    assert s["accuracy_100_non_diverged"]["n"] == 2
 
 
 def test_run_many_inline_matches_the_configurations():
