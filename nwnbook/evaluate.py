@@ -112,6 +112,18 @@ def summarise(records: Iterable[dict]) -> dict:
             "sd": sd,
             "min": float(values.min()),
             "max": float(values.max()),
+            "median": float(np.median(values)),
+        }
+    kept = [
+        r["metrics"]["accuracy_100"]
+        for r in recs
+        if not r["metrics"]["diverged"] and "accuracy_100" in r["metrics"]
+    ]
+    if kept:
+        out["accuracy_100_non_diverged"] = {
+            "mean": float(np.mean(kept)),
+            "sd": float(np.std(kept, ddof=1)) if len(kept) > 1 else 0.0,
+            "n": len(kept),
         }
     return out
 
