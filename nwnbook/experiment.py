@@ -206,16 +206,19 @@ DEFAULTS: dict[tuple[str, int], ExperimentConfig] = {
     ("nonvn", 18): ExperimentConfig("nonvn", 18, alpha=0.5, ridge=1e-5, t_train=5000),
     ("nonvn", 21): ExperimentConfig("nonvn", 21, alpha=1.0, ridge=1e-5, t_train=5000),
     ("vn", 18): ExperimentConfig(
-        "vn", 18, alpha=1.0, ridge=1e-5, t_train=1000, period=0.05, n_readout=450
+        "vn", 18, alpha=1.0, ridge=1e-5, t_train=3000, period=0.05, n_readout=450
     ),
     ("vn", 21): ExperimentConfig(
-        "vn", 21, alpha=0.3, ridge=1e-3, t_train=1000, period=0.1, n_readout=450
+        "vn", 21, alpha=1.0, ridge=1e-3, t_train=3000, period=0.1, n_readout=450
     ),
 }
-"""Defaults of ``nwnbook predict``: the best mean accuracy (T = 100) of a 9-12 point grid
-per (method, tau) on exploration seeds 100-102, weighted centred input
-(``studies/explore_defaults.py``; 2026-12-14: non-VN 0.874 / 0.859, VN 0.849 / 0.825
-at tau 18 / 21 on those seeds). Reported numbers use other seeds."""
+"""Defaults of ``nwnbook predict``: the best mean accuracy (T = 100) of small grids per
+(method, tau) on exploration seeds 100-102, weighted centred input
+(``studies/explore_defaults.py``, 2026-12-14). On those seeds: non-VN 0.874 / 0.859 at
+tau 18 / 21 (t_train 5,000); VN 0.849 / 0.825 with the paper's t_train = 1,000 and
+0.903 / 0.849 with t_train = 3,000, which the VN defaults therefore use (a departure
+from the paper's fixed 1,000: 20 x 450 = 9,000 features from 1,000 samples). Reported
+numbers use other seeds."""
 
 
 def preset(method: str, tau: int, which: str = "default") -> ExperimentConfig:
