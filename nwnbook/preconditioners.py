@@ -178,10 +178,9 @@ def _apply_dense32(state, diag, r, z):  # pragma: no cover - compiled
     z[:] = np.dot(state[0], r32)
 
 
-@numba.njit(cache=True)
-def _apply_chol(state, diag, r, z):  # pragma: no cover - compiled
-    u, arg = state
-    z[:] = r
+@numba.njit(cache=True, inline="always")
+def _factor_solve(u, arg, x):  # pragma: no cover - compiled
+    """x <- (U^T U)^-1 x by two BLAS triangular solves (single or double by ``u``)."""
     n, inc, up, tr, no = (
         arg[0:].ctypes,
         arg[1:].ctypes,
@@ -189,8 +188,19 @@ def _apply_chol(state, diag, r, z):  # pragma: no cover - compiled
         arg[3:].ctypes,
         arg[4:].ctypes,
     )
-    _dtrsv(up, tr, no, n, u.ctypes, n, z.ctypes, inc)  # U^T w = r
-    _dtrsv(up, no, no, n, u.ctypes, n, z.ctypes, inc)  # U z = w
+    if u.itemsize == 4:
+        _strsv(up, tr, no, n, u.ctypes, n, x.ctypes, inc)  # U^T w = x
+        _strsv(up, no, no, n, u.ctypes, n, x.ctypes, inc)  # U x = w
+    else:
+        _dtrsv(up, tr, no, n, u.ctypes, n, x.ctypes, inc)
+        _dtrsv(up, no, no, n, u.ctypes, n, x.ctypes, inc)
+
+
+@numba.njit(cache=True)
+def _apply_chol(state, diag, r, z):  # pragma: no cover - compiled
+    u, arg = state
+    z[:] = r
+    _factor_solve(u, arg, z)
 
 
 @numba.njit(cache=True)
@@ -198,15 +208,7 @@ def _apply_chol32(state, diag, r, z):  # pragma: no cover - compiled
     u, arg, w = state
     for i in range(r.size):
         w[i] = r[i]
-    n, inc, up, tr, no = (
-        arg[0:].ctypes,
-        arg[1:].ctypes,
-        arg[2:].ctypes,
-        arg[3:].ctypes,
-        arg[4:].ctypes,
-    )
-    _strsv(up, tr, no, n, u.ctypes, n, w.ctypes, inc)
-    _strsv(up, no, no, n, u.ctypes, n, w.ctypes, inc)
+    _factor_solve(u, arg, w)
     for i in range(r.size):
         z[i] = w[i]
 
