@@ -219,6 +219,24 @@ def _cmd_predict(args) -> int:
     return 0
 
 
+def _cmd_tune(args) -> int:
+    from .tuning import tune
+
+    summary = tune(
+        args.method,
+        args.tau,
+        trials=args.trials,
+        profile=args.profile,
+        storage=args.storage,
+        name=args.study,
+        space=args.space,
+        workers=args.workers,
+        seed=args.seed,
+    )
+    print(json.dumps(summary, indent=2))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The ``nwnbook`` argument parser."""
     parser = argparse.ArgumentParser(prog="nwnbook", description=__doc__)
@@ -287,6 +305,26 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="save trajectories and metrics (.npz)")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(func=_cmd_predict)
+
+    p = sub.add_parser("tune", help="run or continue an Optuna study (resumable, parallel)")
+    p.add_argument("--method", choices=["nonvn", "vn"], required=True)
+    p.add_argument("--tau", type=int, choices=[18, 21], default=18)
+    p.add_argument("--trials", type=_positive_int, help="finished trials wanted (profile's)")
+    p.add_argument("--profile", default="quick", help="smoke, quick or paper (default quick)")
+    p.add_argument("--space", help="search space: paper, wide or smoke (profile's default)")
+    p.add_argument(
+        "--storage",
+        help="Optuna storage URL or journal file (default results/<profile>/optuna.journal)",
+    )
+    p.add_argument("--study", help="study name (default <method>-tau<tau>-<space>-<profile>)")
+    p.add_argument("--workers", type=_positive_int, default=1, help="local worker processes")
+    p.add_argument("--seed", type=_nonneg_int, default=0, help="sampler seed")
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue an existing study (rerunning the same command does too)",
+    )
+    p.set_defaults(func=_cmd_tune)
 
     p = sub.add_parser("bench", help="simulator speed against the dense MNA reference")
     p.add_argument("--sizes", type=_positive_int, nargs="+", default=[250, 500, 1000, 2000, 5000])

@@ -103,3 +103,12 @@ def test_predict_prints_metrics_configuration_and_provenance(tmp_path, capsys):
 def test_predict_refuses_bad_overrides(capsys):
     assert main(["predict", "--alpha", "-2", "--quiet"]) == 2
     assert "alpha" in capsys.readouterr().err
+
+
+def test_tune_runs_a_resumable_study_from_the_command_line(tmp_path, capsys):
+    store = str(tmp_path / "study.journal")
+    base = ["tune", "--method", "nonvn", "--tau", "18", "--profile", "smoke", "--storage", store]
+    assert main([*base, "--trials", "2"]) == 0
+    assert json.loads(capsys.readouterr().out)["finished_trials"] == 2
+    assert main([*base, "--trials", "3", "--resume"]) == 0
+    assert json.loads(capsys.readouterr().out)["finished_trials"] == 3

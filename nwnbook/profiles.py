@@ -1,0 +1,90 @@
+"""Compute budgets of the protocol in one place: ``smoke``, ``quick``, ``paper``.
+
+=========  ======  ==============  ======================  =========================
+profile    trials  tuning seeds    network                 purpose
+=========  ======  ==============  ======================  =========================
+smoke      4       3 (0-2)         40 nodes, 4 inputs      tests, nbmake, CI (seconds)
+quick      12      3 (0-2)         paper size (500 nodes)  the default book build
+paper      50      3 (0-2)         paper size              the paper's protocol
+=========  ======  ==============  ======================  =========================
+
+Tuning seeds (0-99) never overlap the exploration (100-199) or evaluation (1000+)
+seeds of :mod:`nwnbook.evaluate`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["PROFILES", "TUNING_SEEDS", "Profile", "get_profile"]
+
+TUNING_SEEDS = tuple(range(100))
+
+
+@dataclass(frozen=True)
+class Profile:
+    """A compute budget.
+
+    Parameters
+    ----------
+    name : str
+    trials : int
+        Finished trials per study.
+    n_tuning_seeds : int
+        Realisations averaged by the tuning objective (>= 3).
+    n_eval_seeds : int
+        Realisations of the evaluation.
+    n_nodes, n_inputs : int
+        Network size (the paper: 500, 25).
+    space : str
+        Default search space (:data:`nwnbook.tuning.SPACES`).
+    max_t_train : int or None
+        Cap on the training length (smoke runs only).
+    """
+
+    name: str
+    trials: int
+    n_tuning_seeds: int
+    n_eval_seeds: int
+    n_nodes: int
+    n_inputs: int
+    space: str
+    max_t_train: int | None = None
+
+    @property
+    def tuning_seeds(self) -> tuple[int, ...]:
+        """The tuning realisations."""
+        return TUNING_SEEDS[: self.n_tuning_seeds]
+
+
+PROFILES = {
+    "smoke": Profile(
+        "smoke",
+        trials=4,
+        n_tuning_seeds=3,
+        n_eval_seeds=2,
+        n_nodes=40,
+        n_inputs=4,
+        space="smoke",
+        max_t_train=300,
+    ),
+    "quick": Profile(
+        "quick", trials=12, n_tuning_seeds=3, n_eval_seeds=3, n_nodes=500, n_inputs=25, space="wide"
+    ),
+    "paper": Profile(
+        "paper",
+        trials=50,
+        n_tuning_seeds=3,
+        n_eval_seeds=10,
+        n_nodes=500,
+        n_inputs=25,
+        space="wide",
+    ),
+}
+
+
+def get_profile(name: str) -> Profile:
+    """The profile called ``name``; a clear error for an unknown one."""
+    if name not in PROFILES:
+        raise ValueError(f"profile must be one of {', '.join(PROFILES)}; got {name!r}")
+    return PROFILES[name]

@@ -1,0 +1,286 @@
+"""Hyperparameter tuning with Optuna (paper section 2.5), resumable and parallel.
+
+One seeded TPE study per (method, tau). The objective of a trial is the mean
+closed-loop accuracy over T = 100 on the profile's *tuning* realisations
+(:data:`nwnbook.profiles.TUNING_SEEDS`, never evaluated on); a diverged run counts as
+accuracy -1, so the trial still completes. Search spaces are data (:data:`SPACES`):
+
+``paper``
+    The paper's: VN lambda in [1e-6, 1] (log), alpha in [0.005, 2], N_r,VN in [10, 474]
+    (the paper's 497 exceeds the free nodes), T in [0.05, 1] s, t_train fixed at 1,000;
+    non-VN lambda in [1e-6, 1e-1] (log), alpha in [0.04, 0.7], t_train in
+    [20,000, 40,000].
+``wide``
+    Widened where the paper's own values or this model's exploration lie outside:
+    alpha up to 4 (the paper's VN alpha is 3.094), lambda down to 1e-9, VN t_train up
+    to 5,000, non-VN t_train from 2,000.
+``smoke``
+    Tiny ranges for tests.
+
+Storage: a journal file ``results/<profile>/optuna.journal`` by default, or any Optuna
+storage URL (``sqlite:///...``, ``postgresql://user@host/db``) so that workers on
+several machines join one study. A study runs until it holds the requested number of
+*finished* trials; rerunning the same command continues it, and trials that finished
+before an interruption are kept. Local workers (``workers``) split the remaining trials
+between them, so the count is exact; a trial that was running when its worker was
+killed stays ``RUNNING`` in the storage and does not count. Workers on other machines
+stop when the study holds enough finished trials (Optuna's ``MaxTrialsCallback``), so
+they can overshoot by at most one trial each.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import time
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from .experiment import METHODS, preset, run_experiment
+from .profiles import Profile, get_profile
+
+__all__ = ["SPACES", "Dimension", "make_storage", "objective", "study_name", "tune"]
+
+
+@dataclass(frozen=True)
+class Dimension:
+    """One searched hyperparameter (a field of :class:`ExperimentConfig`)."""
+
+    name: str
+    low: float
+    high: float
+    log: bool = False
+    integer: bool = False
+
+    def __post_init__(self) -> None:
+        if not (self.low < self.high) or (self.log and self.low <= 0):
+            raise ValueError(
+                f"search dimension {self.name!r} must have low < high (and low > 0 when "
+                f"log), got [{self.low}, {self.high}]"
+            )
+
+    def suggest(self, trial):
+        """Draw the value of this dimension for an Optuna trial."""
+        if self.integer:
+            return trial.suggest_int(self.name, int(self.low), int(self.high), log=self.log)
+        return trial.suggest_float(self.name, self.low, self.high, log=self.log)
+
+
+D = Dimension
+SPACES: dict[str, dict[str, tuple[Dimension, ...]]] = {
+    "paper": {
+        "vn": (
+            D("ridge", 1e-6, 1.0, log=True),
+            D("alpha", 0.005, 2.0),
+            D("n_readout", 10, 474, integer=True),
+            D("period", 0.05, 1.0),
+        ),
+        "nonvn": (
+            D("ridge", 1e-6, 1e-1, log=True),
+            D("alpha", 0.04, 0.7),
+            D("t_train", 20_000, 40_000, integer=True),
+        ),
+    },
+    "wide": {
+        "vn": (
+            D("ridge", 1e-9, 1.0, log=True),
+            D("alpha", 0.05, 4.0, log=True),
+            D("n_readout", 10, 474, integer=True),
+            D("period", 0.05, 1.0, log=True),
+            D("t_train", 1000, 5000, integer=True),
+        ),
+        "nonvn": (
+            D("ridge", 1e-9, 1e-1, log=True),
+            D("alpha", 0.04, 2.0, log=True),
+            D("t_train", 2000, 40_000, integer=True),
+        ),
+    },
+    "smoke": {
+        "vn": (
+            D("ridge", 1e-6, 1.0, log=True),
+            D("alpha", 0.1, 2.0),
+            D("n_readout", 5, 30, integer=True),
+            D("period", 0.05, 0.2),
+        ),
+        "nonvn": (
+            D("ridge", 1e-8, 1e-2, log=True),
+            D("alpha", 0.1, 2.0),
+            D("t_train", 100, 300, integer=True),
+        ),
+    },
+}
+"""Search spaces by name and method."""
+
+
+def _space(space: str, method: str) -> tuple[Dimension, ...]:
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    if space not in SPACES:
+        raise ValueError(f"space must be one of {', '.join(SPACES)}; got {space!r}")
+    dims = SPACES[space].get(method, ())
+    if not dims:
+        raise ValueError(f"search space {space!r} is empty for method {method!r}")
+    return dims
+
+
+def study_name(method: str, tau: int, space: str, profile: str) -> str:
+    """Default study name, e.g. ``vn-tau18-wide-quick``."""
+    return f"{method}-tau{tau}-{space}-{profile}"
+
+
+def make_storage(storage: str | None, profile: Profile, results: Path = Path("results")):
+    """An Optuna storage: the journal file of the profile, or the given URL / file path."""
+    import optuna
+
+    if storage is None:
+        path = results / profile.name / "optuna.journal"
+    elif "://" in storage:
+        try:
+            return optuna.storages.RDBStorage(storage)
+        except Exception as exc:  # sqlalchemy errors of every kind: bad URL, no server
+            raise ValueError(f"storage {storage!r} cannot be used: {exc}") from exc
+    else:
+        path = Path(storage)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    return optuna.storages.JournalStorage(optuna.storages.journal.JournalFileBackend(str(path)))
+
+
+def objective(method: str, tau: int, params: dict, profile: Profile) -> tuple[float, dict]:
+    """Mean accuracy (T = 100) of ``params`` over the profile's tuning realisations."""
+    base = preset(method, tau)
+    changes: dict = {
+        "n_nodes": profile.n_nodes,
+        "n_inputs": profile.n_inputs,
+        "horizon": 100,
+        "n_readout": min(base.n_readout, profile.n_nodes - profile.n_inputs - 1),
+    }
+    if profile.max_t_train is not None:
+        changes["t_train"] = min(base.t_train, profile.max_t_train)
+        changes["washout"] = min(base.washout, 50)
+    config = replace(base, **{**changes, **params})
+    accs, diverged = [], 0
+    for seed in profile.tuning_seeds:
+        m = run_experiment(config.with_seed(seed)).metrics
+        accs.append(m["accuracy_100"])
+        diverged += bool(m["diverged"])
+    return float(np.mean(accs)), {"accuracies": accs, "diverged": diverged}
+
+
+def _optimise(method, tau, trials, quota, profile_name, storage, name, space, sampler_seed):
+    import optuna
+    from optuna.trial import TrialState
+    from threadpoolctl import threadpool_limits
+
+    profile = get_profile(profile_name)
+    dims = _space(space, method)
+    study = optuna.load_study(
+        study_name=name,
+        storage=make_storage(storage, profile),
+        sampler=optuna.samplers.TPESampler(seed=sampler_seed),
+    )
+
+    def run(trial) -> float:
+        params = {d.name: d.suggest(trial) for d in dims}
+        t0 = time.perf_counter()
+        value, info = objective(method, tau, params, profile)
+        trial.set_user_attr("accuracies", info["accuracies"])
+        trial.set_user_attr("diverged", info["diverged"])
+        trial.set_user_attr("wall_s", time.perf_counter() - t0)
+        return value
+
+    stop = optuna.study.MaxTrialsCallback(trials, states=(TrialState.COMPLETE,))
+    with threadpool_limits(1):
+        study.optimize(run, n_trials=quota, callbacks=[stop])
+
+
+def _worker(args) -> None:
+    _optimise(*args)
+
+
+def tune(
+    method: str,
+    tau: int,
+    trials: int | None = None,
+    profile: str = "quick",
+    storage: str | None = None,
+    name: str | None = None,
+    space: str | None = None,
+    workers: int = 1,
+    seed: int = 0,
+) -> dict:
+    """Run (or continue) a study until it holds ``trials`` finished trials.
+
+    Parameters
+    ----------
+    method, tau : str, int
+    trials : int, optional
+        Finished trials wanted; default the profile's.
+    profile : str
+        ``smoke``, ``quick`` or ``paper`` (:mod:`nwnbook.profiles`).
+    storage : str, optional
+        Optuna storage URL or journal file; default ``results/<profile>/optuna.journal``.
+    name : str, optional
+        Study name; default :func:`study_name`.
+    space : str, optional
+        Search space; default the profile's.
+    workers : int
+        Local processes on the same study (one BLAS thread each).
+    seed : int
+        Sampler seed; worker ``k`` of a run that finds ``done`` finished trials uses
+        ``seed + done + 1000 k``.
+
+    Returns
+    -------
+    dict
+        Study name, storage, finished trials, best value and parameters.
+    """
+    import optuna
+    from optuna.trial import TrialState
+
+    prof = get_profile(profile)
+    space = space or prof.space
+    _space(space, method)  # validate before any storage is touched
+    if tau not in (18, 21):
+        raise ValueError(f"tau must be 18 or 21, got {tau!r}")
+    trials = prof.trials if trials is None else trials
+    if trials < 1 or workers < 1:
+        raise ValueError(f"trials and workers must be >= 1, got {trials} and {workers}")
+    name = name or study_name(method, tau, space, prof.name)
+    store = make_storage(storage, prof)
+    study = optuna.create_study(
+        study_name=name, storage=store, direction="maximize", load_if_exists=True
+    )
+    done = len(study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,)))
+    remaining = max(0, trials - done)
+    # Each local worker gets its share of the remaining trials, so the study ends with
+    # exactly `trials` finished trials; a worker that dies leaves its share to a rerun.
+    # The sampler seed is offset by the trials already done, so that a resumed study
+    # does not replay the same proposals.
+    quotas = [remaining // workers + (k < remaining % workers) for k in range(workers)]
+    args = [
+        (method, tau, trials, q, profile, storage, name, space, seed + done + 1000 * k)
+        for k, q in enumerate(quotas)
+        if q > 0
+    ]
+    if len(args) == 1:
+        _worker(args[0])
+    elif args:
+        ctx = mp.get_context("spawn")
+        procs = [ctx.Process(target=_worker, args=(a,)) for a in args]
+        for p in procs:
+            p.start()
+        for p in procs:
+            p.join()
+    study = optuna.load_study(study_name=name, storage=store)
+    complete = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    best = study.best_trial if complete else None
+    return {
+        "study": name,
+        "storage": storage or str(Path("results") / prof.name / "optuna.journal"),
+        "space": space,
+        "profile": prof.name,
+        "finished_trials": len(complete),
+        "best_value": best.value if best else None,
+        "best_params": best.params if best else None,
+    }

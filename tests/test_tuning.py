@@ -1,0 +1,99 @@
+"""Optuna studies: exact trial counts, resumption, parallel workers, bad configuration."""
+
+from __future__ import annotations
+
+import optuna
+import pytest
+from optuna.trial import TrialState
+
+from nwnbook.profiles import get_profile
+from nwnbook.tuning import SPACES, Dimension, make_storage, tune
+
+optuna.logging.set_verbosity(optuna.logging.WARNING)
+
+
+def _complete(path, name):
+    study = optuna.load_study(
+        study_name=name, storage=make_storage(str(path), get_profile("smoke"))
+    )
+    return study.get_trials(states=(TrialState.COMPLETE,))
+
+
+def test_a_study_ends_with_exactly_the_requested_finished_trials(tmp_path):
+    out = tune("nonvn", 18, trials=3, profile="smoke", storage=str(tmp_path / "s.journal"))
+    assert out["finished_trials"] == 3
+    assert len(_complete(tmp_path / "s.journal", out["study"])) == 3
+
+
+def test_rerunning_continues_the_study_and_keeps_finished_trials(tmp_path):
+    store = str(tmp_path / "s.journal")
+    first = tune("nonvn", 21, trials=2, profile="smoke", storage=store)
+    before = {t.number: t.params for t in _complete(tmp_path / "s.journal", first["study"])}
+    again = tune("nonvn", 21, trials=4, profile="smoke", storage=store)
+    after = {t.number: t.params for t in _complete(tmp_path / "s.journal", again["study"])}
+    assert again["finished_trials"] == 4
+    assert all(after[n] == p for n, p in before.items())
+    assert tune("nonvn", 21, trials=4, profile="smoke", storage=store)["finished_trials"] == 4
+
+
+def test_two_workers_share_one_study_without_duplicates(tmp_path):
+    store = str(tmp_path / "s.journal")
+    out = tune("vn", 18, trials=4, profile="smoke", storage=store, workers=2)
+    trials = _complete(tmp_path / "s.journal", out["study"])
+    assert out["finished_trials"] == 4
+    assert len({t.number for t in trials}) == 4
+    assert all(
+        "accuracies" in t.user_attrs and len(t.user_attrs["accuracies"]) == 3 for t in trials
+    )
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"method": "esn"}, "method"),
+        ({"space": "huge"}, "space"),
+        ({"profile": "fast"}, "profile"),
+        ({"storage": "postgresql://nobody@127.0.0.1:1/x"}, "cannot be used"),
+    ],
+)
+def test_bad_configuration_is_refused_clearly(tmp_path, kwargs, message):
+    args = {
+        "method": "nonvn",
+        "tau": 18,
+        "trials": 1,
+        "profile": "smoke",
+        "storage": str(tmp_path / "s.journal"),
+        **kwargs,
+    }
+    with pytest.raises(ValueError, match=message):
+        tune(**args)
+
+
+def test_an_empty_search_space_is_refused(tmp_path, monkeypatch):
+    monkeypatch.setitem(SPACES, "empty", {"nonvn": ()})
+    with pytest.raises(ValueError, match="empty"):
+        tune(
+            "nonvn",
+            18,
+            trials=1,
+            profile="smoke",
+            space="empty",
+            storage=str(tmp_path / "s.journal"),
+        )
+
+
+def test_a_dimension_needs_a_valid_range():
+    with pytest.raises(ValueError, match="alpha"):
+        Dimension("alpha", 1.0, 0.5)
+    with pytest.raises(ValueError, match="ridge"):
+        Dimension("ridge", 0.0, 1.0, log=True)
+
+
+def test_search_spaces_follow_the_paper():
+    vn = {d.name: d for d in SPACES["paper"]["vn"]}
+    nonvn = {d.name: d for d in SPACES["paper"]["nonvn"]}
+    assert (vn["ridge"].low, vn["ridge"].high, vn["ridge"].log) == (1e-6, 1.0, True)
+    assert (vn["alpha"].low, vn["alpha"].high) == (0.005, 2.0)
+    assert (vn["period"].low, vn["period"].high) == (0.05, 1.0)
+    assert (nonvn["t_train"].low, nonvn["t_train"].high) == (20_000, 40_000)
+    assert (nonvn["alpha"].low, nonvn["alpha"].high) == (0.04, 0.7)
