@@ -97,3 +97,52 @@ def test_search_spaces_follow_the_paper():
     assert (vn["period"].low, vn["period"].high) == (0.05, 1.0)
     assert (nonvn["t_train"].low, nonvn["t_train"].high) == (20_000, 40_000)
     assert (nonvn["alpha"].low, nonvn["alpha"].high) == (0.04, 0.7)
+
+
+def test_a_killed_worker_loses_no_finished_trial_and_a_rerun_reaches_the_count(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    store = tmp_path / "s.journal"
+    cmd = [
+        sys.executable,
+        "-m",
+        "nwnbook.cli",
+        "tune",
+        "--method",
+        "nonvn",
+        "--tau",
+        "18",
+        "--profile",
+        "smoke",
+        "--trials",
+        "8",
+        "--storage",
+        str(store),
+        "--study",
+        "k",
+    ]
+    proc = subprocess.Popen(
+        cmd,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        env={**os.environ, "OPENBLAS_NUM_THREADS": "1"},
+    )
+    deadline = time.time() + 120
+    finished: list = []
+    while time.time() < deadline and len(finished) < 2:
+        time.sleep(0.5)
+        if store.exists():
+            finished = _complete(store, "k")
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert proc.returncode == -signal.SIGKILL, "the worker ended before it was killed"
+    assert 2 <= len(finished) < 8
+    before = {t.number: t.params for t in _complete(store, "k")}
+    out = tune("nonvn", 18, trials=8, profile="smoke", storage=str(store), name="k")
+    after = {t.number: t.params for t in _complete(store, "k")}
+    assert out["finished_trials"] == 8
+    assert all(after[n] == p for n, p in before.items())
