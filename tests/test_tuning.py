@@ -146,3 +146,27 @@ def test_a_killed_worker_loses_no_finished_trial_and_a_rerun_reaches_the_count(t
     after = {t.number: t.params for t in _complete(store, "k")}
     assert out["finished_trials"] == 8
     assert all(after[n] == p for n, p in before.items())
+
+
+def _postgres_url() -> str:
+    import os
+
+    url = os.environ.get("NWNBOOK_TEST_POSTGRES_URL")
+    if not url:
+        pytest.skip("no PostgreSQL server: set NWNBOOK_TEST_POSTGRES_URL (.ci/run starts one)")
+    try:
+        import sqlalchemy
+
+        sqlalchemy.create_engine(url).connect().close()
+    except Exception as exc:  # driver missing or server unreachable
+        pytest.skip(f"PostgreSQL at {url} is not reachable: {exc}")
+    return url
+
+
+def test_two_workers_share_a_postgresql_study():
+    url = _postgres_url()
+    name = f"pg-{__import__('uuid').uuid4().hex[:8]}"
+    out = tune("nonvn", 18, trials=4, profile="smoke", storage=url, name=name, workers=2)
+    study = optuna.load_study(study_name=name, storage=url)
+    numbers = [t.number for t in study.get_trials(states=(TrialState.COMPLETE,))]
+    assert out["finished_trials"] == 4 and sorted(numbers) == list(range(4))
