@@ -202,9 +202,7 @@ def _lff_matvec(g, fa, fb, x, y):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True)
-def pcg_solve(
-    v, g, ea, eb, fa, fb, free_idx, apply_pc, pc, tol, max_iter, work
-):  # pragma: no cover
+def pcg_solve(v, g, ea, eb, fa, fb, free_idx, pc, tol, max_iter, work):  # pragma: no cover
     """Solve KCL for the free entries of ``v`` in place by preconditioned CG.
 
     Parameters
@@ -217,10 +215,9 @@ def pcg_solve(
         Edge end nodes. ``fa``, ``fb``: their free positions (-1 for electrodes).
     free_idx : (n_f,) int64
         Free nodes.
-    apply_pc : compiled function
-        ``apply(pc, diag, r, z)``, one of :data:`nwnbook.preconditioners.APPLY`.
     pc : tuple
-        Its state (:func:`nwnbook.preconditioners.build`).
+        A preconditioner state (:func:`nwnbook.preconditioners.build`), applied with
+        :func:`nwnbook.preconditioners.apply`.
     tol : float
         Stop when the estimated error ``max |z|`` (V) is at most ``tol``.
     max_iter : int
@@ -245,7 +242,7 @@ def pcg_solve(
         if j >= 0:
             r[j] += cur
             diag[j] += g[k]
-    apply_pc(pc, diag, r, z)
+    _apply_pc(pc, diag, r, z)
     rz = 0.0
     for i in range(n_f):
         rz += r[i] * z[i]
@@ -271,7 +268,7 @@ def pcg_solve(
         for i in range(n_f):
             v[free_idx[i]] += alpha * p[i]
             r[i] -= alpha * ap[i]
-        apply_pc(pc, diag, r, z)
+        _apply_pc(pc, diag, r, z)
         rz_new = 0.0
         for i in range(n_f):
             rz_new += r[i] * z[i]
@@ -280,3 +277,7 @@ def pcg_solve(
         for i in range(n_f):
             p[i] = z[i] + beta * p[i]
     return -1
+
+
+# Imported last: the preconditioners use reduced_laplacian from this module.
+from .preconditioners import apply as _apply_pc  # noqa: E402

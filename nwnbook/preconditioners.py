@@ -32,9 +32,10 @@ time loop when it pays (:class:`nwnbook.simulate.SolverOptions`):
 ``jacobi``
     The diagonal of ``L_ff`` (for networks too large for a dense factor).
 
-Each kind is a pair of compiled kernels ``prepare(state, g, fa, fb) -> status`` (once
-per solve step; nonzero asks for a refresh) and ``apply(state, diag, r, z)``
-(``z = M^-1 r``), and a state tuple made by :func:`build`.
+Every kind is a state tuple made by :func:`build`, used through two compiled entry
+points that pick the kind's kernels from the tuple's layout at compile time:
+``prepare(state, g, fa, fb) -> status`` (once per solve step; nonzero asks for a
+refresh) and ``apply(state, diag, r, z)`` (``z = M^-1 r``).
 """
 
 from __future__ import annotations
@@ -44,11 +45,11 @@ import numba
 import numpy as np
 import scipy.linalg
 from numba import types
-from numba.extending import get_cython_function_address
+from numba.extending import get_cython_function_address, overload
 
 from .circuit import reduced_laplacian
 
-__all__ = ["APPLY", "KINDS", "PREPARE", "build"]
+__all__ = ["KINDS", "apply", "build", "prepare"]
 
 # BLAS/LAPACK from SciPy, bound by symbol name so that the compiled kernels stay
 # cacheable (the addresses are registered afresh in every process).
@@ -300,7 +301,7 @@ def _apply_lowrank(state, diag, r, z):  # pragma: no cover - compiled
                 z[j] += c * row[j]
 
 
-APPLY = {
+_APPLY = {
     "chol": _apply_chol,
     "chol32": _apply_chol32,
     "lowrank": _apply_lowrank,
@@ -308,7 +309,59 @@ APPLY = {
     "dense32": _apply_dense32,
     "jacobi": _apply_jacobi,
 }
-"""``apply(state, diag, r, z)`` kernels by name."""
 
-PREPARE = {kind: (_prepare_lowrank if kind == "lowrank" else _prepare_none) for kind in KINDS}
-"""``prepare(state, g, fa, fb)`` kernels by name."""
+
+def _kind(state) -> str:
+    """The preconditioner kind of a state tuple *type* (at compile time), by its layout."""
+    t = state.types
+    if len(t) == 14:
+        return "lowrank"
+    if len(t) == 3:
+        return "chol32"
+    if len(t) == 2:
+        return "chol" if t[1].dtype == types.int32 else "dense32"
+    return "jacobi" if t[0].ndim == 1 else "dense"
+
+
+def _apply_stub(state, diag, r, z):  # pragma: no cover - resolved at compile time
+    raise NotImplementedError("compiled code only")
+
+
+def _prepare_stub(state, g, fa, fb):  # pragma: no cover - resolved at compile time
+    raise NotImplementedError("compiled code only")
+
+
+@overload(_apply_stub)
+def _overload_apply(state, diag, r, z):  # pragma: no cover - compiled
+    kernel = _APPLY[_kind(state)]
+
+    def impl(state, diag, r, z):
+        kernel(state, diag, r, z)
+
+    return impl
+
+
+@overload(_prepare_stub)
+def _overload_prepare(state, g, fa, fb):  # pragma: no cover - compiled
+    kernel = _prepare_lowrank if _kind(state) == "lowrank" else _prepare_none
+
+    def impl(state, g, fa, fb):
+        return kernel(state, g, fa, fb)
+
+    return impl
+
+
+@numba.njit(cache=True)
+def apply(state, diag, r, z):  # pragma: no cover - compiled
+    """``z = M^-1 r`` for any preconditioner state made by :func:`build`.
+
+    The kind is chosen at compile time from the state's layout, so compiled callers
+    take no function arguments (numba's cache cannot store those across processes).
+    """
+    _apply_stub(state, diag, r, z)
+
+
+@numba.njit(cache=True)
+def prepare(state, g, fa, fb):  # pragma: no cover - compiled
+    """Per-step preparation (the low-rank correction); nonzero asks for a refresh."""
+    return _prepare_stub(state, g, fa, fb)

@@ -407,8 +407,6 @@ class Simulator:
                 self.free,
                 self.inputs,
                 self.ground,
-                preconditioners.PREPARE[self.mode],
-                preconditioners.APPLY[self.mode],
                 self._pc,
                 self.mode != "jacobi",
                 self.solver.vtol,
@@ -522,8 +520,6 @@ def _run_steps(
     free_idx,
     inputs,
     ground,
-    prepare_pc,
-    apply_pc,
     pc,
     refreshable,
     vtol,
@@ -543,9 +539,9 @@ def _run_steps(
     """Simulated steps ``s0 ..`` of ``drive`` (held ``substeps`` each); returns (next step, status).
 
     Stops early with status 1 when the preconditioner asks for a refresh before a step
-    (``prepare_pc``) or once the iterations beyond two per step, summed in ``excess[0]``
-    since the last refresh, reach ``refresh_cost``; and with status 2, before touching
-    the state, when a solve hits ``max_iter``.
+    (:func:`nwnbook.preconditioners.prepare`) or once the iterations beyond two per
+    step, summed in ``excess[0]`` since the last refresh, reach ``refresh_cost``; and
+    with status 2, before touching the state, when a solve hits ``max_iter``.
     """
     total = drive.shape[0] * substeps
     n_in = inputs.size
@@ -564,9 +560,9 @@ def _run_steps(
                 scale = abs(volts[k])
         for k in range(ground.size):
             v[ground[k]] = 0.0
-        if prepare_pc(pc, g, fa, fb) != 0:
+        if preconditioners.prepare(pc, g, fa, fb) != 0:
             return s, _REFRESH
-        its = pcg_solve(v, g, ea, eb, fa, fb, free_idx, apply_pc, pc, vtol * scale, max_iter, work)
+        its = pcg_solve(v, g, ea, eb, fa, fb, free_idx, pc, vtol * scale, max_iter, work)
         if its < 0:
             return s, _NOT_CONVERGED
         if want_probe:
@@ -574,9 +570,7 @@ def _run_steps(
                 v_probe[inputs[k]] = 1.0
             for k in range(ground.size):
                 v_probe[ground[k]] = 0.0
-            pits = pcg_solve(
-                v_probe, g, ea, eb, fa, fb, free_idx, apply_pc, pc, vtol, max_iter, work
-            )
+            pits = pcg_solve(v_probe, g, ea, eb, fa, fb, free_idx, pc, vtol, max_iter, work)
             if pits < 0:
                 return s, _NOT_CONVERGED
             current = 0.0

@@ -34,11 +34,9 @@ def _pcg(net, inputs, ground, g, volts, free, mode, precond_g=None):
     v = np.zeros(n)
     v[inputs] = volts
     pc = preconditioners.build(mode, g if precond_g is None else precond_g, net.edges, n, free)
-    assert preconditioners.PREPARE[mode](pc, g, pos[ea], pos[eb]) == 0
+    assert preconditioners.prepare(pc, g, pos[ea], pos[eb]) == 0
     work = np.zeros((6, free.size))
-    its = pcg_solve(
-        v, g, ea, eb, pos[ea], pos[eb], free, preconditioners.APPLY[mode], pc, 1e-13, 5000, work
-    )
+    its = pcg_solve(v, g, ea, eb, pos[ea], pos[eb], free, pc, 1e-13, 5000, work)
     return v, its
 
 
@@ -130,9 +128,9 @@ def test_lowrank_correction_inverts_the_changed_matrix_exactly(small_network):
     changed = np.random.default_rng(5).choice(net.n_edges, 6, replace=False)
     g[changed] *= np.array([1e3, 1e-3, 50.0, 0.2, 7.0, 1e2])
     pc = preconditioners.build("lowrank", g0, net.edges, net.n_nodes, free)
-    assert preconditioners.PREPARE["lowrank"](pc, g, fa, fb) == 0
+    assert preconditioners.prepare(pc, g, fa, fb) == 0
     r = np.random.default_rng(6).standard_normal(free.size)
     z = np.zeros(free.size)
-    preconditioners.APPLY["lowrank"](pc, np.ones(free.size), r, z)
+    preconditioners.apply(pc, np.ones(free.size), r, z)
     exact = np.linalg.solve(reduced_laplacian(g, net.edges, net.n_nodes, free), r)
     np.testing.assert_allclose(z, exact, rtol=1e-8, atol=1e-8 * np.abs(exact).max())

@@ -134,17 +134,17 @@ def test_a_killed_worker_loses_no_finished_trial_and_a_rerun_reaches_the_count(t
     deadline = time.time() + 120
     finished: list = []
     while time.time() < deadline and len(finished) < 2:
-        time.sleep(0.5)
+        time.sleep(0.1)
         if store.exists():
             finished = _complete(store, "k")
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     assert proc.returncode == -signal.SIGKILL, "the worker ended before it was killed"
-    assert 2 <= len(finished) < 8
+    assert 2 <= len(finished) < 12
     before = {t.number: t.params for t in _complete(store, "k")}
-    out = tune("nonvn", 18, trials=8, profile="smoke", storage=str(store), name="k")
+    out = tune("nonvn", 18, trials=12, profile="smoke", storage=str(store), name="k")
     after = {t.number: t.params for t in _complete(store, "k")}
-    assert out["finished_trials"] == 8
+    assert out["finished_trials"] == 12
     assert all(after[n] == p for n, p in before.items())
 
 
