@@ -41,7 +41,7 @@ from .network import NanowireNetwork
 
 __all__ = ["Record", "SimulationResult", "Simulator", "SolverOptions", "default_drive", "simulate"]
 
-_DENSE_MAX_FREE = 750
+_FACTOR_MAX_FREE = 750
 # Refresh cost of each preconditioner in PCG iterations per free node, measured at 474
 # free nodes: Cholesky 1.3-1.9 ms vs ~57 us an iteration; inverse 4.6-5.7 ms vs ~45 us.
 _REFRESH_FACTOR = {
@@ -123,7 +123,7 @@ class SolverOptions:
         """The preconditioner actually used for ``n_free`` free nodes."""
         if self.preconditioner != "auto":
             return self.preconditioner
-        return "chol32" if n_free <= _DENSE_MAX_FREE else "jacobi"
+        return "chol32" if n_free <= _FACTOR_MAX_FREE else "jacobi"
 
 
 @dataclass(frozen=True)
