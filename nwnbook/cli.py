@@ -1,4 +1,4 @@
-"""Command line: ``nwnbook network | simulate | bench``."""
+"""Command line: ``nwnbook network | simulate | predict | tune | evaluate | reproduce | bench``."""
 
 from __future__ import annotations
 
@@ -237,6 +237,62 @@ def _cmd_tune(args) -> int:
     return 0
 
 
+def _cmd_evaluate(args) -> int:
+    from .protocol import evaluate, table_markdown, table_rows, write_tables
+
+    ev = evaluate(
+        args.method,
+        args.tau,
+        profile=args.profile,
+        source=args.params,
+        storage=args.storage,
+        study=args.study,
+        space=args.space,
+        workers=args.workers,
+        results=args.results,
+        progress=not args.quiet,
+        force=args.force,
+    )
+    stem = args.results / args.profile / f"table-{args.method}-tau{args.tau}-{args.params}"
+    write_tables([ev], stem, {"profile": args.profile, "params": args.params})
+    if args.json:
+        print(json.dumps({k: ev[k] for k in ("origin", "params", "seeds", "summary")}, indent=2))
+    else:
+        print(table_markdown(table_rows([ev])))
+        print(f"written: {stem}.md/.csv/.json ({'reused' if ev['reused'] else 'computed'})")
+    return 0
+
+
+def _cmd_reproduce(args) -> int:
+    from .protocol import reproduce
+
+    record = reproduce(
+        args.profile,
+        workers=args.workers,
+        storage=args.storage,
+        results=args.results,
+        sources=tuple(args.params),
+        progress=not args.quiet,
+    )
+    print(Path(record["table"]).read_text())
+    print(
+        f"total wall {record['provenance']['wall_s']:.0f} s; steps in "
+        f"{args.results / args.profile / 'reproduce.json'}"
+    )
+    return 0
+
+
+def _protocol_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--profile", default="quick", help="smoke, quick or paper (default quick)")
+    p.add_argument(
+        "--storage",
+        help="Optuna storage URL or journal file (default results/<profile>/optuna.journal)",
+    )
+    p.add_argument("--workers", type=_positive_int, help="local processes (default: all CPUs)")
+    p.add_argument("--results", type=Path, default=Path("results"), help="results root")
+    p.add_argument("--quiet", action="store_true", help="no progress bars")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The ``nwnbook`` argument parser."""
     parser = argparse.ArgumentParser(prog="nwnbook", description=__doc__)
@@ -325,6 +381,35 @@ def build_parser() -> argparse.ArgumentParser:
         help="continue an existing study (rerunning the same command does too)",
     )
     p.set_defaults(func=_cmd_tune)
+
+    p = sub.add_parser(
+        "evaluate", help="Table 1 for one case on fresh evaluation realisations (T = 500)"
+    )
+    p.add_argument("--method", choices=["nonvn", "vn"], required=True)
+    p.add_argument("--tau", type=int, choices=[18, 21], default=18)
+    p.add_argument(
+        "--params",
+        choices=["best", "default", "paper"],
+        default="best",
+        help="the study's best trial (default), the project defaults, or the paper's values",
+    )
+    p.add_argument("--study", help="study name for --params best")
+    p.add_argument("--space", help="search space of the study (profile's default)")
+    p.add_argument("--force", action="store_true", help="recompute even if results exist")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    _protocol_args(p)
+    p.set_defaults(func=_cmd_evaluate)
+
+    p = sub.add_parser("reproduce", help="tune, evaluate and tabulate all four cases (idempotent)")
+    p.add_argument(
+        "--params",
+        nargs="+",
+        choices=["best", "default", "paper"],
+        default=["best", "default"],
+        help="hyperparameter sources to evaluate (default: best default)",
+    )
+    _protocol_args(p)
+    p.set_defaults(func=_cmd_reproduce)
 
     p = sub.add_parser("bench", help="simulator speed against the dense MNA reference")
     p.add_argument("--sizes", type=_positive_int, nargs="+", default=[250, 500, 1000, 2000, 5000])

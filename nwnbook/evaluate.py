@@ -18,14 +18,23 @@ import json
 import math
 import multiprocessing as mp
 import os
+import time
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 import numpy as np
 
 from .experiment import ExperimentConfig, ExperimentResult, run_experiment
+from .provenance import provenance
 
-__all__ = ["EVALUATION_SEEDS", "EXPLORATION_SEEDS", "run_many", "summarise", "write_table"]
+__all__ = [
+    "EVALUATION_SEEDS",
+    "EXPLORATION_SEEDS",
+    "run_file",
+    "run_many",
+    "summarise",
+    "write_table",
+]
 
 EXPLORATION_SEEDS = tuple(range(100, 200))
 EVALUATION_SEEDS = tuple(range(1000, 1100))
@@ -45,12 +54,25 @@ SUMMARY_KEYS = (
 )
 
 
-def _worker(config: ExperimentConfig) -> dict:
+def run_file(config: ExperimentConfig) -> str:
+    """File name of a saved run: ``<method>-tau<tau>-seed<network_seed>.npz``."""
+    return f"{config.method}-tau{config.tau}-seed{config.network_seed}.npz"
+
+
+def _worker(job: tuple[ExperimentConfig, str | None]) -> dict:
     from threadpoolctl import threadpool_limits
 
+    config, save_dir = job
+    cpu0 = time.process_time()
     with threadpool_limits(1):
         result = run_experiment(config)
-    return _record(result)
+    record = _record(result)
+    record["cpu_s"] = time.process_time() - cpu0
+    if save_dir is not None:
+        path = Path(save_dir) / run_file(config)
+        result.save(path, provenance=provenance(config.to_dict()))
+        record["file"] = path.name
+    return record
 
 
 def _record(result: ExperimentResult) -> dict:
@@ -64,9 +86,12 @@ def _record(result: ExperimentResult) -> dict:
 
 
 def run_many(
-    configs: Sequence[ExperimentConfig], workers: int | None = None, progress: bool = True
+    configs: Sequence[ExperimentConfig],
+    workers: int | None = None,
+    progress: bool = True,
+    save_dir: str | Path | None = None,
 ) -> list[dict]:
-    """Run every configuration; returns one record (config, metrics, wall time) each.
+    """Run every configuration; returns one record (config, metrics, wall and CPU time) each.
 
     Parameters
     ----------
@@ -75,6 +100,8 @@ def run_many(
         Processes (default: the number of CPUs, at most ``len(configs)``); 1 runs inline.
     progress : bool
         tqdm bar over the runs.
+    save_dir : path, optional
+        Also save each run's trajectories and record there (:func:`run_file`, ``.npz``).
     """
     from tqdm.auto import tqdm
 
@@ -82,17 +109,27 @@ def run_many(
     n = workers or min(len(configs), os.cpu_count() or 1)
     if n < 1:
         raise ValueError(f"workers must be >= 1, got {workers!r}")
+    if save_dir is not None:
+        Path(save_dir).mkdir(parents=True, exist_ok=True)
+    jobs = [(c, None if save_dir is None else str(save_dir)) for c in configs]
     bar = tqdm(total=len(configs), disable=not progress, desc="runs", unit="run")
     out: list[dict] = []
     if n == 1:
-        for c in configs:
-            out.append(_worker(c))
+        for job in jobs:
+            out.append(_worker(job))
             bar.update(1)
     else:
-        with mp.get_context("spawn").Pool(n) as pool:
-            for rec in pool.imap(_worker, configs):
+        pool = mp.get_context("spawn").Pool(n)
+        try:
+            for rec in pool.imap(_worker, jobs):
                 out.append(rec)
                 bar.update(1)
+            pool.close()
+        except BaseException:
+            pool.terminate()
+            raise
+        finally:
+            pool.join()
     bar.close()
     return out
 

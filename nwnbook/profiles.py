@@ -14,7 +14,11 @@ seeds of :mod:`nwnbook.evaluate`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from .experiment import ExperimentConfig
 
 __all__ = ["PROFILES", "TUNING_SEEDS", "Profile", "get_profile"]
 
@@ -55,6 +59,35 @@ class Profile:
     def tuning_seeds(self) -> tuple[int, ...]:
         """The tuning realisations."""
         return TUNING_SEEDS[: self.n_tuning_seeds]
+
+    def configure(
+        self,
+        method: str,
+        tau: int,
+        params: dict | None = None,
+        horizon: int = 500,
+        base: str = "default",
+    ) -> ExperimentConfig:
+        """The run configuration of (method, tau) in this profile.
+
+        The ``base`` preset (:func:`nwnbook.experiment.preset`) is resized to the
+        profile's network (and, for smoke, its training cap), then ``params`` (searched
+        hyperparameters) override it. Tuning and evaluation both build their runs here,
+        so they cannot drift apart.
+        """
+        from .experiment import preset
+
+        cfg = preset(method, tau, base)
+        changes: dict = {
+            "n_nodes": self.n_nodes,
+            "n_inputs": self.n_inputs,
+            "horizon": horizon,
+            "n_readout": min(cfg.n_readout, self.n_nodes - self.n_inputs - 1),
+        }
+        if self.max_t_train is not None:
+            changes["t_train"] = min(cfg.t_train, self.max_t_train)
+            changes["washout"] = min(cfg.washout, 50)
+        return replace(cfg, **{**changes, **(params or {})})
 
 
 PROFILES = {

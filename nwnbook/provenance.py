@@ -7,10 +7,11 @@ import json
 import platform
 import subprocess
 import sys
+import time
 from importlib import metadata
 from pathlib import Path
 
-__all__ = ["git_commit", "package_versions", "provenance"]
+__all__ = ["cpu_clock", "git_commit", "package_versions", "provenance"]
 
 _PACKAGES = ("nwnbook", "numpy", "scipy", "numba", "networkx", "optuna", "matplotlib")
 
@@ -32,6 +33,14 @@ def git_commit(path: str | Path | None = None) -> str | None:
     except (OSError, subprocess.CalledProcessError):
         return None
     return sha + ("-dirty" if dirty else "")
+
+
+def cpu_clock() -> float:
+    """CPU seconds of this process plus its finished (waited-for) child processes."""
+    import resource
+
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return time.process_time() + children.ru_utime + children.ru_stime
 
 
 def package_versions() -> dict[str, str | None]:

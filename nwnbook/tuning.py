@@ -3,7 +3,10 @@
 One seeded TPE study per (method, tau). The objective of a trial is the mean
 closed-loop accuracy over T = 100 on the profile's *tuning* realisations
 (:data:`nwnbook.profiles.TUNING_SEEDS`, never evaluated on); a diverged run counts as
-accuracy -1, so the trial still completes. Search spaces are data (:data:`SPACES`):
+accuracy -1, so the trial still completes. The first trial of a new study is the
+project defaults clipped into the space (:func:`start_params`); TPE takes over after
+it. No pruner: a trial is only three runs, and a diverging run already stops early.
+Search spaces are data (:data:`SPACES`):
 
 ``paper``
     The paper's: VN lambda in [1e-6, 1] (log), alpha in [0.005, 2], N_r,VN in [10, 474]
@@ -32,15 +35,24 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from .experiment import METHODS, preset, run_experiment
+from .experiment import METHODS, run_experiment
 from .profiles import Profile, get_profile
+from .provenance import cpu_clock
 
-__all__ = ["SPACES", "Dimension", "make_storage", "objective", "study_name", "tune"]
+__all__ = [
+    "SPACES",
+    "Dimension",
+    "make_storage",
+    "objective",
+    "start_params",
+    "study_name",
+    "tune",
+]
 
 
 @dataclass(frozen=True)
@@ -148,17 +160,7 @@ def make_storage(storage: str | None, profile: Profile, results: Path = Path("re
 
 def objective(method: str, tau: int, params: dict, profile: Profile) -> tuple[float, dict]:
     """Mean accuracy (T = 100) of ``params`` over the profile's tuning realisations."""
-    base = preset(method, tau)
-    changes: dict = {
-        "n_nodes": profile.n_nodes,
-        "n_inputs": profile.n_inputs,
-        "horizon": 100,
-        "n_readout": min(base.n_readout, profile.n_nodes - profile.n_inputs - 1),
-    }
-    if profile.max_t_train is not None:
-        changes["t_train"] = min(base.t_train, profile.max_t_train)
-        changes["washout"] = min(base.washout, 50)
-    config = replace(base, **{**changes, **params})
+    config = profile.configure(method, tau, params, horizon=100)
     accs, diverged = [], 0
     for seed in profile.tuning_seeds:
         m = run_experiment(config.with_seed(seed)).metrics
@@ -167,7 +169,21 @@ def objective(method: str, tau: int, params: dict, profile: Profile) -> tuple[fl
     return float(np.mean(accs)), {"accuracies": accs, "diverged": diverged}
 
 
-def _optimise(method, tau, trials, quota, profile_name, storage, name, space, sampler_seed):
+def start_params(method: str, tau: int, profile: Profile, space: str) -> dict:
+    """The first trial of a new study: the profile's configuration of the project
+    defaults (:data:`nwnbook.experiment.DEFAULTS`), clipped into the search space, so that
+    a study never reports worse than the defaults on its own tuning realisations."""
+    base = profile.configure(method, tau)
+    out = {}
+    for d in _space(space, method):
+        value = min(max(getattr(base, d.name), d.low), d.high)
+        out[d.name] = round(value) if d.integer else float(value)
+    return out
+
+
+def _optimise(
+    method, tau, trials, quota, profile_name, storage, name, space, sampler_seed, progress
+):
     import optuna
     from optuna.trial import TrialState
     from threadpoolctl import threadpool_limits
@@ -191,7 +207,7 @@ def _optimise(method, tau, trials, quota, profile_name, storage, name, space, sa
 
     stop = optuna.study.MaxTrialsCallback(trials, states=(TrialState.COMPLETE,))
     with threadpool_limits(1):
-        study.optimize(run, n_trials=quota, callbacks=[stop])
+        study.optimize(run, n_trials=quota, callbacks=[stop], show_progress_bar=progress)
 
 
 def _worker(args) -> None:
@@ -208,6 +224,8 @@ def tune(
     space: str | None = None,
     workers: int = 1,
     seed: int = 0,
+    results: str | Path = "results",
+    progress: bool = False,
 ) -> dict:
     """Run (or continue) a study until it holds ``trials`` finished trials.
 
@@ -226,6 +244,10 @@ def tune(
         Search space; default the profile's.
     workers : int
         Local processes on the same study (one BLAS thread each).
+    results : path
+        Results root holding the default journal (``<results>/<profile>/optuna.journal``).
+    progress : bool
+        Optuna's progress bar (of the first local worker's share).
     seed : int
         Sampler seed; worker ``k`` of a run that finds ``done`` finished trials uses
         ``seed + done + 1000 k``.
@@ -238,6 +260,7 @@ def tune(
     import optuna
     from optuna.trial import TrialState
 
+    wall0, cpu0 = time.perf_counter(), cpu_clock()
     prof = get_profile(profile)
     space = space or prof.space
     _space(space, method)  # validate before any storage is touched
@@ -247,10 +270,14 @@ def tune(
     if trials < 1 or workers < 1:
         raise ValueError(f"trials and workers must be >= 1, got {trials} and {workers}")
     name = name or study_name(method, tau, space, prof.name)
+    if storage is None:  # workers get the concrete journal path, whatever their cwd
+        storage = str(Path(results) / prof.name / "optuna.journal")
     store = make_storage(storage, prof)
     study = optuna.create_study(
         study_name=name, storage=store, direction="maximize", load_if_exists=True
     )
+    if not study.get_trials(deepcopy=False):
+        study.enqueue_trial(start_params(method, tau, prof, space))
     done = len(study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,)))
     remaining = max(0, trials - done)
     # Each local worker gets its share of the remaining trials, so the study ends with
@@ -259,7 +286,18 @@ def tune(
     # does not replay the same proposals.
     quotas = [remaining // workers + (k < remaining % workers) for k in range(workers)]
     args = [
-        (method, tau, trials, q, profile, storage, name, space, seed + done + 1000 * k)
+        (
+            method,
+            tau,
+            trials,
+            q,
+            profile,
+            storage,
+            name,
+            space,
+            seed + done + 1000 * k,
+            progress and k == 0,
+        )
         for k, q in enumerate(quotas)
         if q > 0
     ]
@@ -277,10 +315,14 @@ def tune(
     best = study.best_trial if complete else None
     return {
         "study": name,
-        "storage": storage or str(Path("results") / prof.name / "optuna.journal"),
+        "storage": storage,
         "space": space,
         "profile": prof.name,
         "finished_trials": len(complete),
         "best_value": best.value if best else None,
         "best_params": best.params if best else None,
+        "trials_run_now": remaining,
+        "wall_s": time.perf_counter() - wall0,
+        "cpu_s": cpu_clock() - cpu0,
+        "trial_wall_s_total": float(sum(t.user_attrs.get("wall_s", 0.0) for t in complete)),
     }
