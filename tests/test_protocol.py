@@ -1,0 +1,142 @@
+"""The evaluation protocol: evaluate, tables, reproduce (smoke profile)."""
+
+from __future__ import annotations
+
+import json
+
+import optuna
+import pytest
+
+from nwnbook.cli import main
+from nwnbook.evaluate import EVALUATION_SEEDS
+from nwnbook.profiles import get_profile
+from nwnbook.protocol import (
+    CASES,
+    PAPER_TABLE1,
+    evaluate,
+    load_evaluation,
+    reproduce,
+    resolve_params,
+    table_markdown,
+    table_rows,
+)
+from nwnbook.tuning import SPACES, start_params
+
+optuna.logging.set_verbosity(optuna.logging.WARNING)
+
+
+@pytest.fixture(scope="module")
+def smoke_results(tmp_path_factory):
+    """One full smoke reproduction (tuning, both sources, tables) shared by the tests."""
+    root = tmp_path_factory.mktemp("results")
+    reproduce("smoke", workers=2, results=root, progress=False)
+    return root
+
+
+def test_evaluation_uses_fresh_seeds_and_never_the_tuning_ones(tmp_path):
+    ev = evaluate("nonvn", 18, "smoke", "default", workers=1, results=tmp_path, progress=False)
+    prof = get_profile("smoke")
+    assert ev["seeds"] == list(EVALUATION_SEEDS[: prof.n_eval_seeds])
+    assert not set(ev["seeds"]) & set(prof.tuning_seeds)
+    assert [c["network_seed"] for c in ev["configs"]] == ev["seeds"]
+    assert all(c["horizon"] == 500 for c in ev["configs"])
+
+
+def test_an_evaluation_is_reused_when_its_configurations_are_unchanged(tmp_path):
+    first = evaluate("vn", 21, "smoke", "default", workers=1, results=tmp_path, progress=False)
+    again = evaluate("vn", 21, "smoke", "default", workers=1, results=tmp_path, progress=False)
+    assert not first["reused"] and again["reused"]
+    assert again["summary"] == first["summary"]
+    assert (
+        load_evaluation("vn", 21, "smoke", "default", results=tmp_path)["seeds"] == first["seeds"]
+    )
+
+
+def test_an_evaluation_records_provenance_and_saves_trajectories(tmp_path):
+    ev = evaluate("nonvn", 21, "smoke", "default", workers=1, results=tmp_path, progress=False)
+    info = ev["provenance"]
+    assert {"command", "git_commit", "versions", "date", "wall_s", "cpu_s"} <= set(info)
+    assert info["cpu_s"] > 0
+    runs = tmp_path / "smoke" / "evaluation" / "runs" / "default"
+    assert sorted(p.name for p in runs.iterdir()) == sorted(r["file"] for r in ev["records"])
+
+
+def test_best_params_without_a_study_are_refused_clearly(tmp_path):
+    with pytest.raises(ValueError, match="no study"):
+        resolve_params("vn", 18, "smoke", "best", results=tmp_path)
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("esn", 18, "smoke", "default"), "method"),
+        (("vn", 17, "smoke", "default"), "tau"),
+        (("vn", 18, "smoke", "tuned"), "source"),
+    ],
+)
+def test_bad_cases_and_sources_are_refused(tmp_path, args, message):
+    with pytest.raises(ValueError, match=message):
+        resolve_params(*args, results=tmp_path)
+
+
+def test_a_missing_evaluation_names_the_command_that_makes_it(tmp_path):
+    with pytest.raises(ValueError, match="nwnbook evaluate"):
+        load_evaluation("vn", 18, "smoke", results=tmp_path)
+
+
+@pytest.mark.parametrize("space", ["paper", "wide", "smoke"])
+@pytest.mark.parametrize(("method", "tau"), CASES)
+def test_the_first_trial_lies_inside_its_search_space(space, method, tau):
+    params = start_params(method, tau, get_profile("quick"), space)
+    for d in SPACES[space][method]:
+        assert d.low <= params[d.name] <= d.high
+
+
+def test_reproduce_writes_table1_for_every_case_and_source(smoke_results):
+    root = smoke_results
+    rows = json.loads((root / "smoke" / "table1.json").read_text())["rows"]
+    assert {(r["method"], r["tau"], r["source"]) for r in rows} == {
+        (m, t, s) for m, t in CASES for s in ("best", "default")
+    }
+    text = (root / "smoke" / "table1.md").read_text()
+    assert "0.9045 ± 0.0386" in text  # the paper's VN tau 18 value sits beside ours
+    assert "git_commit" in text
+    assert (root / "smoke" / "table1.csv").read_text().count("\n") == len(rows) + 1
+
+
+def test_reproduce_again_reuses_everything(smoke_results):
+    root = smoke_results
+    again = reproduce("smoke", workers=2, results=root, progress=False)
+    tuned = [s for s in again["steps"] if s["step"].startswith("tune")]
+    evaluated = [s for s in again["steps"] if s["step"].startswith("evaluate")]
+    assert all(s["trials_run"] == 0 and s["finished_trials"] == 4 for s in tuned)
+    assert all(s["reused"] for s in evaluated)
+    log = json.loads((root / "smoke" / "reproduce.json").read_text())
+    assert len(log["history"]) >= 2
+
+
+def test_the_best_source_evaluates_the_study_best_trial(smoke_results):
+    root = smoke_results
+    ev = load_evaluation("vn", 18, "smoke", "best", results=root)
+    assert ev["origin"]["finished_trials"] == 4
+    for key, value in ev["params"].items():
+        assert all(c[key] == value for c in ev["configs"])
+
+
+def test_table_rows_carry_mean_sd_and_the_paper_values(smoke_results):
+    root = smoke_results
+    ev = load_evaluation("nonvn", 21, "smoke", "best", results=root)
+    (row,) = table_rows([ev])
+    acc = [r["metrics"]["accuracy_100"] for r in ev["records"]]
+    assert row["accuracy_100_mean"] == pytest.approx(sum(acc) / len(acc))
+    assert row["paper_accuracy_100_mean"] == PAPER_TABLE1[("nonvn", 21)]["accuracy_100"][0]
+    assert table_markdown([row]).count("| 21 | Non-VN | best |") == 2
+
+
+def test_cli_evaluate_prints_the_table_and_refuses_a_missing_study(tmp_path, capsys):
+    base = ["evaluate", "--method", "vn", "--tau", "18", "--profile", "smoke", "--quiet"]
+    assert main([*base, "--results", str(tmp_path), "--params", "default", "--workers", "1"]) == 0
+    assert "| 18 | VN | default |" in capsys.readouterr().out
+    assert (tmp_path / "smoke" / "table-vn-tau18-default.md").exists()
+    assert main([*base, "--results", str(tmp_path / "none")]) == 2
+    assert "no study" in capsys.readouterr().err
