@@ -11,6 +11,8 @@
 - Valid prediction time: steps until ``|y_hat - y| / range(y)`` first exceeds a
   threshold (default 0.2), also in Lyapunov times.
 - Floors on the same window: predicting the training mean, holding the last true value.
+- Memory decay time: how long a recorded quantity (e.g. the network conductance)
+  takes to cover a fraction of its fall once the drive is removed (paper Fig. 2).
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from scipy.spatial.distance import jensenshannon
 __all__ = [
     "JS_MAX",
     "accuracy",
+    "decay_time",
     "delay_embed",
     "floors",
     "js_distance",
@@ -127,3 +130,36 @@ def floors(y_true: np.ndarray, train_mean: float, last_value: float) -> dict[str
         "mean": accuracy(t, np.full_like(t, train_mean)),
         "last_value": accuracy(t, np.full_like(t, last_value)),
     }
+
+
+def decay_time(x: np.ndarray, dt: float, start: int, fraction: float = 0.9) -> float:
+    """Time (s) for ``x`` to cover ``fraction`` of its fall after index ``start``.
+
+    With ``x_end = x[-1]`` the settled value, returns ``k dt`` for the first ``k >= 0``
+    with ``x[start + k] - x_end <= (1 - fraction) (x[start] - x_end)``.
+
+    Parameters
+    ----------
+    x : numpy.ndarray, shape (S,)
+        Samples every ``dt`` seconds, long enough after ``start`` to have settled.
+    dt : float
+        Sample spacing (s).
+    start : int
+        Index of the last sample before the fall (the drive is removed after it).
+    fraction : float
+        In (0, 1): 0.9 gives the 90 % decay time.
+    """
+    x = np.asarray(x, dtype=np.float64)
+    if x.ndim != 1 or not np.all(np.isfinite(x)):
+        raise ValueError("x must be a finite 1-D array")
+    if not (0 <= start < x.size - 1):
+        raise ValueError(f"start must lie in [0, {x.size - 2}], got {start}")
+    if not (0 < fraction < 1):
+        raise ValueError(f"fraction must lie in (0, 1), got {fraction}")
+    if not (math.isfinite(dt) and dt > 0):
+        raise ValueError(f"dt must be a finite number > 0 (s), got {dt}")
+    drop = x[start] - x[-1]
+    if not drop > 0:
+        raise ValueError("x does not fall after start (x[start] <= x[-1])")
+    k = int(np.argmax(x[start:] - x[-1] <= (1.0 - fraction) * drop))
+    return k * dt

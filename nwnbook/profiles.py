@@ -4,7 +4,7 @@
 profile    trials  tuning seeds    network                 purpose
 =========  ======  ==============  ======================  =========================
 smoke      4       3 (0-2)         40 nodes, 4 inputs      tests, nbmake, CI (seconds)
-quick      12      3 (0-2)         paper size (500 nodes)  the default book build
+quick      6       3 (0-2)         paper size (500 nodes)  the default book build
 paper      50      3 (0-2)         paper size              the paper's protocol
 =========  ======  ==============  ======================  =========================
 
@@ -14,13 +14,22 @@ seeds of :mod:`nwnbook.evaluate`.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, replace
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     from .experiment import ExperimentConfig
 
-__all__ = ["PROFILES", "TUNING_SEEDS", "Profile", "get_profile"]
+__all__ = [
+    "PROFILES",
+    "TUNING_SEEDS",
+    "Profile",
+    "book_profile",
+    "get_profile",
+    "results_root",
+]
 
 TUNING_SEEDS = tuple(range(100))
 
@@ -102,7 +111,7 @@ PROFILES = {
         max_t_train=300,
     ),
     "quick": Profile(
-        "quick", trials=12, n_tuning_seeds=3, n_eval_seeds=3, n_nodes=500, n_inputs=25, space="wide"
+        "quick", trials=6, n_tuning_seeds=3, n_eval_seeds=3, n_nodes=500, n_inputs=25, space="wide"
     ),
     "paper": Profile(
         "paper",
@@ -121,3 +130,14 @@ def get_profile(name: str) -> Profile:
     if name not in PROFILES:
         raise ValueError(f"profile must be one of {', '.join(PROFILES)}; got {name!r}")
     return PROFILES[name]
+
+
+def book_profile() -> Profile:
+    """The profile the book is built with: ``$NWNBOOK_PROFILE`` (default ``quick``)."""
+    return get_profile(os.environ.get("NWNBOOK_PROFILE", "quick"))
+
+
+def results_root() -> Path:
+    """Where results live: ``$NWNBOOK_RESULTS`` (``make book`` sets the repository's
+    ``results/``), else ``results`` under the current directory."""
+    return Path(os.environ.get("NWNBOOK_RESULTS", "results"))

@@ -78,3 +78,23 @@ def test_floors_are_the_trivial_predictors():
 def test_mismatched_windows_are_refused():
     with pytest.raises(ValueError, match="same length"):
         nrmse(np.zeros(3), np.zeros(4))
+
+
+def test_decay_time_of_an_exponential_is_its_log_time():
+    from nwnbook.metrics import decay_time
+
+    dt, tau_s = 0.01, 0.2
+    x = np.concatenate([[1.0] * 5, np.exp(-np.arange(1, 400) * dt / tau_s)])
+    assert decay_time(x, dt, start=4, fraction=0.9) == pytest.approx(tau_s * np.log(10), abs=dt)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [({"fraction": 1.0}, "fraction"), ({"start": 99}, "start"), ({"dt": 0.0}, "dt")],
+)
+def test_decay_time_refuses_bad_arguments(kwargs, message):
+    from nwnbook.metrics import decay_time
+
+    args = {"x": np.linspace(1, 0, 100), "dt": 0.1, "start": 0, **kwargs}
+    with pytest.raises(ValueError, match=message):
+        decay_time(**args)

@@ -1,0 +1,151 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Short-term memory
+#
+# A reservoir needs fading memory: its state must depend on the recent input and forget
+# the distant past. In the nanowire network the memory lives in the junction states
+# $\lambda$ of Eq. 1, which grow above $V_\mathrm{set}$ and decay below
+# $V_\mathrm{reset}$. The paper's Fig. 2 drives a network with the Mackey–Glass series
+# ($\tau = 18$) for 1000 s, drops the input below $V_\mathrm{reset}$ and reports that the
+# network conductance decays over about 0.4 s. This chapter repeats that experiment.
+
+# %% tags=["remove-cell"]
+import matplotlib.pyplot as plt
+import numpy as np
+from myst_nb import glue
+
+from nwnbook import JunctionParams, Record, Simulator, choose_electrodes, paper_network
+from nwnbook.inputs import InputScheme, Normaliser, make_input_map
+from nwnbook.mackey_glass import MackeyGlass, mackey_glass
+from nwnbook.metrics import decay_time
+from nwnbook.profiles import book_profile
+
+PROFILE = book_profile()
+plt.rcParams.update({"figure.dpi": 110, "axes.spines.top": False})
+
+# %% [markdown]
+# The drive is the mean-centred series on all input electrodes at once (`uniform`,
+# $\alpha = 1$ V), one value per $\Delta t = 0.05$ s, followed by 10 s at 0 V. With equal
+# input voltages the network conductance is the input current over the input voltage;
+# `nwnbook` records it as the two-terminal conductance between the tied inputs and the
+# ground, which stays defined at 0 V. The network has the profile's size
+# ({glue:text}`mem-nodes` nodes).
+
+# %%
+dt = 0.05  # s per input value
+net = paper_network(seed=0, n_nodes=PROFILE.n_nodes)
+inputs, ground = choose_electrodes(net.n_nodes, PROFILE.n_inputs, seed=0)
+y = mackey_glass(20_000, MackeyGlass(tau=18)).raw  # 1000 s of drive
+u = Normaliser.fit(y, "centred").forward(y)
+imap = make_input_map(InputScheme("uniform", alpha=1.0), len(inputs), seed=0)
+drive = imap.voltages(u)  # (20000, K) volts
+
+sim = Simulator(net, inputs, ground, dt)
+sim.run(drive[:-300])  # the first 985 s, unrecorded
+last = sim.run(drive[-300:], record=Record(nodes=None, network_conductance=True))
+lambda_at_drop = sim.lam.copy()
+
+# %% [markdown]
+# After the drop the network is simulated for 10 s at 0 V with a finer step,
+# $\Delta t / 10 = 5$ ms, from the junction states at the drop, once with the published
+# decay branch and once with the option `JunctionParams(decay_stops_at_zero=True)`
+# (the published branch drives $\lambda$ by
+# $b(|v| - V_\mathrm{reset})\,\mathrm{sgn}(\lambda)$ and lets it chatter around zero;
+# the option stops it there; see the reproduction notes).
+
+# %%
+fine_dt = dt / 10
+off = np.zeros((round(10.0 / fine_dt), len(inputs)))
+
+
+def decay_run(params: JunctionParams) -> np.ndarray:
+    """Network conductance (S) every 5 ms for 10 s at 0 V, from the state at the drop."""
+    after = Simulator(net, inputs, ground, fine_dt, params=params, lambda0=lambda_at_drop)
+    return after.run(off, record=Record(nodes=None, network_conductance=True)).network_conductance
+
+
+published = decay_run(JunctionParams())
+stop_at_zero = decay_run(JunctionParams(decay_stops_at_zero=True))
+
+# %% tags=["hide-input"]
+glue("mem-nodes", net.n_nodes, display=False)
+t_on = (np.arange(-300, 0) + 1) * dt  # s; 0 = the end of the last driven step
+t_off = (np.arange(off.shape[0]) + 1) * fine_dt
+fig, ax = plt.subplots(figsize=(8, 3.8))
+ax.plot(t_on, drive[-300:, 0], color="tab:blue", lw=0.8)
+ax.plot([0, 0, 10], [drive[-1, 0], 0, 0], color="tab:blue", lw=0.8)
+ax.set(xlabel="time relative to the drop (s)", ylabel="input voltage (V)")
+ax.yaxis.label.set_color("tab:blue")
+ax2 = ax.twinx()
+ax2.plot(t_on, last.network_conductance, color="tab:orange", lw=1.2)
+ax2.plot(t_off, published, color="tab:orange", lw=1.2)
+ax2.set_ylabel("network conductance (S)", color="tab:orange")
+inset = ax.inset_axes([0.64, 0.52, 0.33, 0.4])
+zoom = t_off <= 0.5
+inset.semilogy(t_off[zoom], published[zoom], color="tab:orange", label="published")
+inset.semilogy(t_off[zoom], stop_at_zero[zoom], "--", color="tab:red", lw=1, label="stop at 0")
+inset.axvline(0.4, color="0.4", ls=":", lw=1)
+inset.set_title("first 0.5 s (paper: ~0.4 s)", fontsize=8)
+inset.tick_params(labelsize=7)
+inset.legend(fontsize=6, loc="upper right")
+glue("fig-decay", fig, display=False)
+plt.close(fig)
+
+# %% [markdown]
+# ```{glue:figure} fig-decay
+# :name: fig-decay
+# Input voltage (blue) and network conductance (orange) for the final 15 s of 1000 s of
+# Mackey–Glass drive and the following 10 s at 0 V. Inset: the first 0.5 s after the
+# drop on a log scale, with the stop-at-zero option (red, dashed); the dotted line marks
+# the paper's 0.4 s.
+# ```
+#
+# ## Decay time
+#
+# The decay time is measured from the drop: the time until the conductance has covered
+# 50 %, 90 % and 99 % of its fall from its value in the last driven step to the settled
+# value 10 s later (`nwnbook.metrics.decay_time`, resolution 5 ms).
+
+# %%
+rows = []
+for name, g_off in (("published decay", published), ("stop at zero", stop_at_zero)):
+    g = np.concatenate([last.network_conductance[-1:], g_off])
+    times = [decay_time(g, fine_dt, 0, f) for f in (0.5, 0.9, 0.99)]
+    rows.append((name, g[0], g[-1], *times))
+    print(
+        f"{name:16s} G before {g[0]:.3e} S, settled {g[-1]:.3e} S; "
+        f"50/90/99 % of the fall after {times[0]:.3f} / {times[1]:.3f} / {times[2]:.3f} s"
+    )
+
+# %% tags=["remove-cell"]
+glue("decay-90", f"{rows[0][4]:.3f}", display=False)
+glue("decay-99", f"{rows[0][5]:.3f}", display=False)
+glue("decay-ratio", f"{rows[0][1] / rows[0][2]:.0f}", display=False)
+
+# %% [markdown]
+# In this model the conductance has covered 90 % of its fall
+# {glue:text}`decay-90` s after the drop and 99 % after {glue:text}`decay-99` s, a fall
+# by a factor of {glue:text}`decay-ratio`: faster than the paper's ≈ 0.4 s
+# ({numref}`fig-decay`). The fall is a cliff rather than an exponential: the junctions
+# that were on sit near $\lambda_\max$ and stay conducting until their state has decayed
+# past $\lambda_\mathrm{crit}$, then their tunnelling gap opens within a few steps. With the group's
+# constants ($b = 10$, $V_\mathrm{reset} = 5$ mV) a junction at 0 V loses
+# $b V_\mathrm{reset} = 0.05$ V s per second of state, so a junction just on
+# ($\lambda \approx \lambda_\mathrm{crit} = 0.01$ V s) needs 0.2 s to reach
+# $\lambda = 0$, but its tunnelling conductance falls by orders of magnitude within the
+# first fraction of that. The paper's 0.4 s may count the whole return of $\lambda$,
+# use a larger $\lambda$ before the drop, or other constants; we do not tune the
+# constants to match it (reproduction notes). Stopping the decay at zero changes the
+# settled value, not the speed.
