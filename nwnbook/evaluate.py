@@ -103,7 +103,7 @@ def run_many(
     save_dir : path, optional
         Also save each run's trajectories and record there (:func:`run_file`, ``.npz``).
     """
-    from tqdm.auto import tqdm
+    from tqdm import tqdm
 
     configs = list(configs)
     n = workers or min(len(configs), os.cpu_count() or 1)

@@ -292,9 +292,11 @@ def _pm(row: dict, col: str, digits: int = 4) -> str:
 _LABEL = {"vn": "VN", "nonvn": "Non-VN"}
 
 
-def table_markdown(rows: list[dict]) -> str:
-    """Table 1 (paper format, with the paper's autonomous accuracy beside ours) and the
-    long-horizon table, as Markdown."""
+def table_markdown(rows: list[dict], which: str = "both") -> str:
+    """Table 1 (paper format, with the paper's autonomous accuracy beside ours) and/or the
+    long-horizon table, as Markdown; ``which`` is ``"table1"``, ``"long"`` or ``"both"``."""
+    if which not in ("table1", "long", "both"):
+        raise ValueError(f"which must be 'table1', 'long' or 'both', got {which!r}")
     head = (
         "| τ | method | params | train accuracy | autonomous accuracy | train NRMSE "
         "| autonomous NRMSE | paper autonomous accuracy | diverged |\n"
@@ -319,7 +321,9 @@ def table_markdown(rows: list[dict]) -> str:
         f"| {_pm(r, 'valid_lyapunov_times', 2)} |"
         for r in rows
     ]
-    return head + "\n".join(lines) + "\n\n" + head2 + "\n".join(lines2) + "\n"
+    table1 = head + "\n".join(lines) + "\n"
+    long = head2 + "\n".join(lines2) + "\n"
+    return {"table1": table1, "long": long, "both": table1 + "\n" + long}[which]
 
 
 def write_tables(evaluations: list[dict], stem: str | Path, meta: dict | None = None) -> Path:

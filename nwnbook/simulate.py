@@ -448,7 +448,7 @@ def _check_substeps(n: int, name: str = "substeps") -> int:
 
 
 def _progress(total: int, enabled: bool):
-    from tqdm.auto import tqdm
+    from tqdm import tqdm
 
     return tqdm(total=total, disable=not enabled, desc="simulate", unit="input", leave=False)
 
