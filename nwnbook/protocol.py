@@ -310,7 +310,7 @@ def table_markdown(rows: list[dict], which: str = "both") -> str:
     ]
     head2 = (
         "| τ | method | params | NRMSE T=500 | paper | JS T=500 | paper | JS of two true "
-        "windows | floor: mean | floor: last value | valid steps | Lyapunov times |\n"
+        "windows | floor accuracy T=100: mean | floor: last value | valid steps | Lyapunov times |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
     )
     lines2 = [
