@@ -28,16 +28,24 @@ $(VENV)/.stamp-book: pyproject.toml constraints.txt | $(BIN)/python
 	$(PIP) install --quiet -c constraints.txt -e '.[book]'
 	touch $@
 
+CHAPTERS := $(wildcard notebooks/*.py)
+RESULTS  := $(CURDIR)/results
+
 test: $(VENV)/.stamp-test
-	$(BIN)/ruff check nwnbook tests benchmarks studies
+	$(BIN)/ruff check nwnbook tests benchmarks studies notebooks tools
 	$(BIN)/python -m pytest
+	$(BIN)/jupytext --to ipynb --quiet $(CHAPTERS)
+	NWNBOOK_PROFILE=smoke NWNBOOK_RESULTS=$(RESULTS) $(BIN)/python -m pytest --nbmake -p no:cacheprovider $(CHAPTERS:.py=.ipynb)
 
 lint: $(VENV)/.stamp-test
-	$(BIN)/ruff check nwnbook tests benchmarks studies
+	$(BIN)/ruff check nwnbook tests benchmarks studies notebooks tools
 
+# The results of the profile first (idempotent: reused when present, with progress bars
+# here rather than inside the chapters), then every chapter is executed into the book.
 book: $(VENV)/.stamp-book
-	NWNBOOK_PROFILE=$(PROFILE) $(BIN)/jupyter-book build . --path-output $(BOOK_OUT) -n -W --keep-going
-	@test -f $(BOOK_OUT)/_build/html/index.html || { echo "book build produced no $(BOOK_OUT)/_build/html/index.html" >&2; exit 1; }
+	NWNBOOK_RESULTS=$(RESULTS) $(BIN)/nwnbook reproduce --profile $(PROFILE) --results $(RESULTS)
+	NWNBOOK_PROFILE=$(PROFILE) NWNBOOK_RESULTS=$(RESULTS) $(BIN)/jupyter-book build . --path-output $(BOOK_OUT) -n -W --keep-going
+	$(BIN)/python tools/check_site.py $(BOOK_OUT)/_build/html
 	@echo "book: $(BOOK_OUT)/_build/html/index.html"
 
 bench: $(VENV)/.stamp-test

@@ -12,18 +12,40 @@ exclude_patterns:
   - nwnbook
   - tests
   - benchmarks
+  - studies
   - "*.egg-info"
   - README.md
   - results
 
+# Every chapter is executed when the book is built. The cache keys on code cells only
+# (not on the package or NWNBOOK_PROFILE), so each profile builds into its own
+# _build/<profile> folder (Makefile) and CI builds from a clean clone.
 execute:
   execute_notebooks: cache
-  timeout: 1800
+  timeout: 3600
   allow_errors: false
+  stderr_output: show
+
+bibtex_bibfiles:
+  - book/references.bib
+
+repository:
+  url: https://github.com/nwnbook/nwnbook
+  branch: main
+
+html:
+  use_repository_button: true
+  use_issues_button: true
 
 sphinx:
+  extra_extensions:
+    - sphinxcontrib.bibtex
   config:
+    bibtex_reference_style: author_year
     nb_execution_raise_on_error: true
+    nb_merge_streams: true
+    nb_render_markdown_format: myst
+    numfig: true
     nb_custom_formats:
       .py:
         - jupytext.reads

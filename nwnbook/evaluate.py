@@ -136,7 +136,8 @@ def run_many(
 
 def summarise(records: Iterable[dict]) -> dict:
     """Mean, s.d. (ddof 1 when n > 1), min, max and median of each metric, the divergence
-    count, and the accuracy over the runs that did not diverge (diverged runs score -1)."""
+    count (within the horizon), and the T = 100 accuracy over the runs that did not
+    diverge within those 100 steps (diverged runs score -1)."""
     recs = list(records)
     out: dict = {"n": len(recs), "diverged": int(sum(r["metrics"]["diverged"] for r in recs))}
     for key in SUMMARY_KEYS:
@@ -154,7 +155,8 @@ def summarise(records: Iterable[dict]) -> dict:
     kept = [
         r["metrics"]["accuracy_100"]
         for r in recs
-        if not r["metrics"]["diverged"] and "accuracy_100" in r["metrics"]
+        if "accuracy_100" in r["metrics"]
+        and not r["metrics"].get("diverged_100", r["metrics"]["diverged"])
     ]
     if kept:
         out["accuracy_100_non_diverged"] = {

@@ -18,8 +18,10 @@ access to the true signal. Metrics are computed in the units of the raw series
 (NRMSE is invariant to the affine normalisation).
 
 A run whose prediction becomes non-finite or leaves ``|u| <= divergence_bound *
-max|u_train|`` is stopped and marked ``diverged``; its metrics take the worst values
-(:data:`NRMSE_DIVERGED`, :data:`nwnbook.metrics.JS_MAX`) and the rest of its trajectory
+max|u_train|`` is stopped and marked ``diverged`` (step ``diverged_at``); the metrics of
+every window that contains that step take the worst values (:data:`NRMSE_DIVERGED`,
+:data:`nwnbook.metrics.JS_MAX`), windows that end before it are scored as they are
+(``diverged_100`` says whether the T = 100 window is hit), and the rest of the trajectory
 holds the last accepted prediction, so no NaN reaches a table, a plot or Optuna.
 """
 
@@ -411,14 +413,18 @@ def _metrics(
         if n > c.horizon:
             continue
         t, p = y_true[:n], y_pred[:n]
-        value = NRMSE_DIVERGED if diverged else nrmse(t, p)
+        # A run that diverges after the window was still bounded inside it.
+        hit = diverged and diverged_at < n
+        out[f"diverged_{n}"] = hit
+        value = NRMSE_DIVERGED if hit else nrmse(t, p)
         out[f"nrmse_{n}"] = value
         out[f"accuracy_{n}"] = 1.0 - value
         fl = floors(t, train_mean, last_value)
         out[f"floor_mean_accuracy_{n}"] = fl["mean"]
         out[f"floor_last_value_accuracy_{n}"] = fl["last_value"]
     if c.horizon >= 500:
-        out["js_500"] = JS_MAX if diverged else js_distance(y_true[:500], y_pred[:500])
+        inside = diverged and diverged_at < 500
+        out["js_500"] = JS_MAX if inside else js_distance(y_true[:500], y_pred[:500])
         out["js_500_calibration"] = js_distance(y_true[:500], y_other[:500])
     out["train_nrmse"] = nrmse(y_train_true, y_train_pred)
     out["train_accuracy"] = 1.0 - out["train_nrmse"]

@@ -49,6 +49,9 @@ __all__ = [
 CASES = (("vn", 18), ("nonvn", 18), ("vn", 21), ("nonvn", 21))
 """The four (method, tau) cases, in the order of the paper's Table 1."""
 SOURCES = ("best", "default", "paper")
+EVALUATION_FORMAT = 2
+"""Version of the evaluation files and their metrics; a file of another version is
+recomputed (2: a divergence after step 100 no longer voids the T = 100 metrics)."""
 
 PAPER_TABLE1 = {
     ("vn", 18): {
@@ -170,8 +173,8 @@ def evaluate(
 
     Writes ``<results>/<profile>/evaluation/<method>-tau<tau>-<source>.json`` (records,
     summary, provenance with wall and CPU time) and each run's trajectories under
-    ``runs/<source>/``. An existing file with the same run configurations is returned
-    as it is unless ``force``.
+    ``runs/<source>/``. An existing file with the same run configurations and
+    :data:`EVALUATION_FORMAT` is returned as it is unless ``force``.
 
     Returns
     -------
@@ -191,7 +194,9 @@ def evaluate(
     path = out_dir / f"{method}-tau{tau}-{source}.json"
     if path.exists() and not force:
         cached = json.loads(path.read_text())
-        if cached.get("configs") == [c.to_dict() for c in configs]:
+        if cached.get("format") == EVALUATION_FORMAT and cached.get("configs") == [
+            c.to_dict() for c in configs
+        ]:
             return {**cached, "reused": True}
     wall0, cpu0 = time.perf_counter(), cpu_clock()
     records = run_many(
@@ -199,6 +204,7 @@ def evaluate(
     )
     wall, cpu = time.perf_counter() - wall0, cpu_clock() - cpu0
     result = {
+        "format": EVALUATION_FORMAT,
         "method": method,
         "tau": tau,
         "source": source,
@@ -310,7 +316,8 @@ def table_markdown(rows: list[dict], which: str = "both") -> str:
     ]
     head2 = (
         "| τ | method | params | NRMSE T=500 | paper | JS T=500 | paper | JS of two true "
-        "windows | floor accuracy T=100: mean | floor: last value | valid steps | Lyapunov times |\n"
+        "windows | floor accuracy T=100: mean | floor: last value | valid steps "
+        "| Lyapunov times |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
     )
     lines2 = [

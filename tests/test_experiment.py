@@ -73,6 +73,19 @@ def test_a_diverging_run_is_flagged_and_scored_worst():
     assert np.all(np.isfinite(r.y_pred))
 
 
+def test_a_divergence_after_step_100_keeps_the_t100_score():
+    from nwnbook.experiment import _metrics
+    from nwnbook.mackey_glass import mackey_glass
+
+    y = mackey_glass(1200).raw
+    cfg = ExperimentConfig("nonvn", 18, **SMALL)
+    true, pred, other = y[:500], y[:500] + 0.01, y[600:1100]
+    m = _metrics(cfg, true, pred, other, true, pred, 0.9, 1.0, diverged_at=150)
+    assert m["diverged"] and not m["diverged_100"] and m["diverged_500"]
+    assert m["nrmse_100"] < 0.1 and m["nrmse_500"] == NRMSE_DIVERGED
+    assert m["js_500"] == JS_MAX
+
+
 def test_vn_features_are_virtual_nodes_times_readout_nodes():
     cfg = ExperimentConfig(
         "vn", 18, alpha=0.5, ridge=1e-3, period=0.05, n_readout=12, **{**SMALL, "horizon": 120}
