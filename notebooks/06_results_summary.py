@@ -146,6 +146,31 @@ plt.close(fig)
 # ```
 
 # %% [markdown]
+# ## Where this build differs from the paper
+#
+# Computed from the same files: for each case, the tuned accuracy against the paper's
+# Table 1, in units of the paper's standard deviation, with the runs that diverged.
+
+# %%
+for m, t in CASES:
+    best = load_evaluation(m, t, PROFILE.name, "best", results=RESULTS)["summary"]
+    mean, sd = PAPER_TABLE1[(m, t)]["accuracy_100"]
+    ours = best["accuracy_100"]["mean"]
+    kept = best.get("accuracy_100_non_diverged")
+    verdict = (
+        "within 1 s.d. of" if abs(ours - mean) <= sd else ("above" if ours > mean else "below")
+    )
+    line = (
+        f"{LABEL[m]:6s} tau {t}: {ours:+.3f} vs {mean:.3f} ({(ours - mean) / sd:+.1f} paper s.d.,"
+        f" {verdict} the paper); {best['diverged']}/{best['n']} runs diverged within T = 500"
+    )
+    if kept and kept["n"] < best["n"]:
+        line += (
+            f"; without the runs that diverged within T = 100: {kept['mean']:.3f} (n = {kept['n']})"
+        )
+    print(line)
+
+# %% [markdown]
 # Mean ± s.d. over the evaluation realisations of the {glue:text}`summary-profile`
 # profile (the paper: 10 realisations). *Tuned* is the best trial of each Optuna study,
 # *defaults* the hand-picked `nwnbook.experiment.DEFAULTS`; a diverged run counts as
