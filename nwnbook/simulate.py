@@ -44,6 +44,13 @@ __all__ = ["Record", "SimulationResult", "Simulator", "SolverOptions", "default_
 _FACTOR_MAX_FREE = 750
 # Refresh cost of each preconditioner in PCG iterations per free node, measured at 474
 # free nodes: Cholesky 1.3-1.9 ms vs ~57 us an iteration; inverse 4.6-5.7 ms vs ~45 us.
+_MOVED_REL = 0.5
+# A junction whose conductance changed by more than this fraction in one step counts as
+# moved. Every moved junction is a rank-one change of L_ff, which can cost the stale
+# preconditioner up to one more PCG iteration per solve until the next refresh, so the
+# loop also refreshes once the moved junctions since the last refresh reach the refresh
+# cost (a predictive rule beside the rent-or-buy one, for drives that switch many
+# junctions at once).
 _REFRESH_FACTOR = {
     "chol": 1 / 16,
     "chol32": 1 / 24,
@@ -71,8 +78,11 @@ class SolverOptions:
         Cost of refreshing the preconditioner, in PCG iterations. The loop refreshes it
         once the iterations beyond two per solve, summed since the last refresh, reach
         this cost (a rent-or-buy rule that depends only on iteration counts, so a run is
-        deterministic). ``None`` (default): ``n_free`` times a per-kind factor measured
-        at 474 free nodes (``_REFRESH_FACTOR``).
+        deterministic), or once the junctions whose conductance moved by more than 50 %
+        in a step, counted since the last refresh, reach it (each is a rank-one change
+        that can cost one more iteration per solve; drives that switch many junctions
+        at once need this). ``None`` (default): ``n_free`` times a per-kind factor
+        measured at 474 free nodes (``_REFRESH_FACTOR``).
     lowrank_max, lowrank_tol : int, float
         ``lowrank`` only: capacity of the Woodbury correction (junctions) and the
         relative conductance change that enters a junction into it.
@@ -270,7 +280,7 @@ class Simulator:
         self.v_probe = np.zeros(n)
         self._work = np.zeros((6, self.free.size))
         self._refresh_cost = self.solver.refresh_cost(self.free.size)
-        self._excess = np.zeros(1)
+        self._excess = np.zeros(2)
         self._pc: tuple | None = None
         self.refactors = 0
         self.steps_done = 0
@@ -289,7 +299,7 @@ class Simulator:
             lowrank_max=opt.lowrank_max,
             lowrank_tol=opt.lowrank_tol,
         )
-        self._excess[0] = 0.0
+        self._excess[:] = 0.0
         self.refactors += 1
 
     # ------------------------------------------------------------------ running
@@ -540,7 +550,8 @@ def _run_steps(
 
     Stops early with status 1 when the preconditioner asks for a refresh before a step
     (:func:`nwnbook.preconditioners.prepare`) or once the iterations beyond two per
-    step, summed in ``excess[0]`` since the last refresh, reach ``refresh_cost``; and
+    step, summed in ``excess[0]`` since the last refresh, or the junctions moved by more
+    than ``_MOVED_REL``, summed in ``excess[1]``, reach ``refresh_cost``; and
     with status 2, before touching the state, when a solve hits ``max_iter``.
     """
     total = drive.shape[0] * substeps
@@ -584,17 +595,23 @@ def _run_steps(
             rec_v[row, k] = v[rec_nodes[k]]
         if rec_g.shape[0] > 0:
             rec_g[row, :] = g
+        moved = 0
         for k in range(g.size):
             old = lam[k]
             new = step_scalar(old, v[ea[k]] - v[eb[k]], dt, par)
             if new != old:
                 lam[k] = new
-                g[k] = g_scalar(new, par)
+                gk = g_scalar(new, par)
+                if abs(gk - g[k]) > _MOVED_REL * g[k]:
+                    moved += 1
+                g[k] = gk
         if rec_lam.shape[0] > 0:
             rec_lam[row, :] = lam
-        if refreshable and its > 2:
-            excess[0] += its - 2
-            if excess[0] >= refresh_cost:
+        if refreshable:
+            if its > 2:
+                excess[0] += its - 2
+            excess[1] += moved
+            if excess[0] >= refresh_cost or excess[1] >= refresh_cost:
                 return s + 1, _REFRESH
     return total, _DONE
 

@@ -186,3 +186,19 @@ def test_zero_drive_after_switching_converges_to_zero_volts(small_network):
     sim.run(np.full((50, 5), 0.8), record=Record(nodes=None))
     res = sim.run(np.zeros((5, 5)))
     np.testing.assert_allclose(res.node_voltages[-1], 0.0, atol=1e-14)
+
+
+def test_a_drive_that_switches_many_junctions_at_once_refreshes_before_the_solves(
+    paper_size_network,
+):
+    net = paper_size_network
+    inputs, ground = choose_electrodes(net.n_nodes, 25, seed=0)
+    t = np.arange(400)
+    drive = np.repeat((0.6 * np.sin(2 * np.pi * t / 40))[:, None], 25, axis=1)
+    default = Simulator(net, inputs, ground, 0.05).run(drive)
+    rent_only = Simulator(net, inputs, ground, 0.05, solver=SolverOptions(refactor_cost=1e9)).run(
+        drive
+    )
+    assert default.refactors > 10
+    assert default.iterations.mean() < 4  # the preconditioner is never far behind
+    assert rent_only.iterations.mean() > 10 * default.iterations.mean()
