@@ -14,6 +14,9 @@ parts:
       - file: notebooks/03_vn_vs_nonvn
       - file: notebooks/04_long_horizon
       - file: notebooks/05_tuning
+  - caption: Beyond the paper
+    chapters:
+      - file: notebooks/07_network_size
   - caption: Reproducibility
     chapters:
       - file: book/reproduction

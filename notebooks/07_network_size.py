@@ -1,0 +1,96 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Beyond the paper: network size
+#
+# The paper fixes the network at 500 nodes and names size as an open question. A larger
+# network gives the non-VN readout more features and the reservoir more internal
+# paths, at a higher simulation cost. This chapter runs the non-VN readout at τ = 18,
+# with its default hyperparameters (not re-tuned per size), on networks of several
+# sizes drawn at the paper's wire density, keeping 25 input electrodes. The networks
+# are fresh evaluation realisations; nothing here was used to choose anything.
+
+# %% tags=["remove-cell"]
+from dataclasses import replace
+
+import matplotlib.pyplot as plt
+import numpy as np
+from IPython.display import Markdown, display
+from myst_nb import glue
+
+from nwnbook.evaluate import EVALUATION_SEEDS, run_many, summarise
+from nwnbook.profiles import book_profile
+
+PROFILE = book_profile()
+plt.rcParams.update({"figure.dpi": 110, "axes.spines.top": False, "axes.spines.right": False})
+
+# %%
+sizes = (30, 40, 60) if PROFILE.name == "smoke" else (250, 500, 1000)
+base = PROFILE.configure("nonvn", 18, horizon=500)
+configs = [
+    replace(base, n_nodes=n).with_seed(seed)
+    for n in sizes
+    for seed in EVALUATION_SEEDS[: PROFILE.n_eval_seeds]
+]
+records = run_many(configs, progress=False)
+by_size = {n: [r for r in records if r["config"]["n_nodes"] == n] for n in sizes}
+
+# %%
+lines = [
+    "| nodes | realisations | features | autonomous accuracy T=100 | NRMSE T=500 | valid steps "
+    "| diverged | wall per run (s) |",
+    "|---|---|---|---|---|---|---|---|",
+]
+for n, recs in by_size.items():
+    s = summarise(recs)
+    lines.append(
+        f"| {n} | {s['n']} | {n - base.n_inputs - 1} "
+        f"| {s['accuracy_100']['mean']:.3f} ± {s['accuracy_100']['sd']:.3f} "
+        f"| {s['nrmse_500']['mean']:.3f} ± {s['nrmse_500']['sd']:.3f} "
+        f"| {s['valid_steps']['mean']:.0f} | {s['diverged']}/{s['n']} "
+        f"| {np.mean([r['wall_s'] for r in recs]):.1f} |"
+    )
+display(Markdown("\n".join(lines)))
+
+# %% tags=["hide-input"]
+fig, axes = plt.subplots(1, 2, figsize=(9, 3.4), constrained_layout=True)
+for n, recs in by_size.items():
+    acc = np.array([r["metrics"]["accuracy_100"] for r in recs])
+    vpt = np.array([r["metrics"]["valid_steps"] for r in recs])
+    axes[0].scatter(np.full(acc.size, n), np.clip(acc, 0, 1), color="tab:red", s=18)
+    axes[1].scatter(np.full(vpt.size, n), vpt, color="tab:blue", s=18)
+for ax in axes:
+    ax.set_xscale("log")
+    ax.set_xticks(sizes, [str(n) for n in sizes])
+    ax.minorticks_off()
+    ax.set_xlabel("network nodes")
+axes[0].set(ylabel="autonomous accuracy (T = 100)", ylim=(0, 1.02))
+axes[1].set(ylabel="valid prediction time (steps)")
+glue("fig-size", fig, display=False)
+plt.close(fig)
+
+# %% [markdown]
+# ```{glue:figure} fig-size
+# :name: fig-size
+# Non-VN readout at τ = 18 with the default hyperparameters on networks of different
+# sizes: autonomous accuracy (left; diverged runs at 0) and valid prediction time
+# (right, steps until the error exceeds 20 % of the range), one dot per realisation.
+# ```
+#
+# {numref}`fig-size` is a first look, not an answer: the hyperparameters were chosen
+# for 500 nodes, the number of realisations is the profile's, and the ridge penalty
+# that suits 224 features is not the one that suits 974. A fair comparison tunes each
+# size (`nwnbook tune` with `n_nodes` changed in a profile). The simulation cost per
+# run grows faster than the node count (the last column; `nwnbook bench` measures the
+# solver alone).
