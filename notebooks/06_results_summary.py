@@ -45,7 +45,7 @@ PROFILE = book_profile()
 RESULTS = results_root()
 LABEL = {"vn": "VN", "nonvn": "non-VN"}
 
-# %%
+# %% tags=["hide-input"]
 reproduce(PROFILE.name, results=RESULTS, progress=False)  # reads the results when they exist
 log = json.loads((RESULTS / PROFILE.name / "reproduce.json").read_text())
 history = log["history"]
@@ -72,23 +72,33 @@ def paper(values: tuple[float, float], digits: int = 3) -> str:
     return f"{values[0]:.{digits}f} ± {values[1]:.{digits}f}"
 
 
-lines = [
-    "| case | accuracy T=100: paper | nwnbook (tuned) | nwnbook (defaults) | diverged (tuned) "
-    "| NRMSE T=500: paper | nwnbook | JS T=500: paper | nwnbook | JS of two true windows |",
-    "|---|---|---|---|---|---|---|---|---|---|",
+summaries = {
+    (m, t, src): load_evaluation(m, t, PROFILE.name, src, results=RESULTS)["summary"]
+    for m, t in CASES
+    for src in ("best", "default")
+}
+short = [
+    "| case | paper | nwnbook, tuned | nwnbook, defaults | diverged within T = 500 |",
+    "|---|---|---|---|---|",
+]
+long = [
+    "| case | NRMSE: paper | nwnbook | JS: paper | nwnbook | JS of two true windows |",
+    "|---|---|---|---|---|---|",
 ]
 for m, t in CASES:
-    best = load_evaluation(m, t, PROFILE.name, "best", results=RESULTS)["summary"]
-    default = load_evaluation(m, t, PROFILE.name, "default", results=RESULTS)["summary"]
-    lines.append(
+    best, default = summaries[(m, t, "best")], summaries[(m, t, "default")]
+    short.append(
         f"| {LABEL[m]}, τ = {t} | {paper(PAPER_TABLE1[(m, t)]['accuracy_100'])} "
         f"| {pm(best, 'accuracy_100')} | {pm(default, 'accuracy_100')} "
-        f"| {best['diverged']}/{best['n']} "
-        f"| {paper(PAPER_LONG_HORIZON[(m, t)]['nrmse_500'])} | {pm(best, 'nrmse_500')} "
-        f"| {paper(PAPER_LONG_HORIZON[(m, t)]['js_500'])} | {pm(best, 'js_500')} "
-        f"| {best['js_500_calibration']['mean']:.3f} |"
+        f"| {best['diverged']}/{best['n']} |"
     )
-display(Markdown("\n".join(lines)))
+    long.append(
+        f"| {LABEL[m]}, τ = {t} | {paper(PAPER_LONG_HORIZON[(m, t)]['nrmse_500'])} "
+        f"| {pm(best, 'nrmse_500')} | {paper(PAPER_LONG_HORIZON[(m, t)]['js_500'])} "
+        f"| {pm(best, 'js_500')} | {best['js_500_calibration']['mean']:.3f} |"
+    )
+display(Markdown("**Autonomous accuracy, T = 100** (Table 1)\n\n" + "\n".join(short)))
+display(Markdown("**Long horizon, T = 500** (tuned)\n\n" + "\n".join(long)))
 glue("summary-profile", PROFILE.name, display=False)
 
 # %% tags=["hide-input"]
@@ -151,24 +161,25 @@ plt.close(fig)
 # Computed from the same files: for each case, the tuned accuracy against the paper's
 # Table 1, in units of the paper's standard deviation, with the runs that diverged.
 
-# %%
+# %% tags=["hide-input"]
+items = []
 for m, t in CASES:
-    best = load_evaluation(m, t, PROFILE.name, "best", results=RESULTS)["summary"]
+    best = summaries[(m, t, "best")]
     mean, sd = PAPER_TABLE1[(m, t)]["accuracy_100"]
     ours = best["accuracy_100"]["mean"]
     kept = best.get("accuracy_100_non_diverged")
     verdict = (
         "within 1 s.d. of" if abs(ours - mean) <= sd else ("above" if ours > mean else "below")
     )
-    line = (
-        f"{LABEL[m]:6s} tau {t}: {ours:+.3f} vs {mean:.3f} ({(ours - mean) / sd:+.1f} paper s.d.,"
-        f" {verdict} the paper); {best['diverged']}/{best['n']} runs diverged within T = 500"
+    item = (
+        f"- **{LABEL[m]}, τ = {t}**: {ours:.3f} against {mean:.3f}, "
+        f"{(ours - mean) / sd:+.1f} paper s.d. ({verdict} the paper); "
+        f"{best['diverged']} of {best['n']} runs diverged within T = 500"
     )
     if kept and kept["n"] < best["n"]:
-        line += (
-            f"; without the runs that diverged within T = 100: {kept['mean']:.3f} (n = {kept['n']})"
-        )
-    print(line)
+        item += f"; {kept['mean']:.3f} without the runs that diverged within T = 100"
+    items.append(item + ".")
+display(Markdown("\n".join(items)))
 
 # %% [markdown]
 # Mean ± s.d. over the evaluation realisations of the {glue:text}`summary-profile`
