@@ -17,11 +17,12 @@ exclude_patterns:
   - README.md
   - results
 
-# Every chapter is executed when the book is built. The cache keys on code cells only
-# (not on the package or NWNBOOK_PROFILE), so each profile builds into its own
-# _build/<profile> folder (Makefile) and CI builds from a clean clone.
+# Every chapter is executed on every build ("force"): the execution cache keys on code
+# cells only, not on the results files the chapters read, so a cached page could show
+# numbers older than its neighbours. The expensive part, `nwnbook reproduce`, is reused
+# through results/<profile>/ instead. Each profile builds into its own _build/<profile>.
 execute:
-  execute_notebooks: cache
+  execute_notebooks: force
   timeout: 3600
   allow_errors: false
   stderr_output: show

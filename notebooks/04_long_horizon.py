@@ -160,13 +160,15 @@ display(Markdown(table_markdown(rows, "long")))
 # %% tags=["remove-cell"]
 for (m, t), row in zip(CASES, rows, strict=True):
     glue(f"js-{m}-{t}", f"{row['js_500_mean']:.3f} ± {row['js_500_sd']:.3f}", display=False)
-    glue(f"cal-{m}-{t}", f"{row['js_500_calibration_mean']:.3f}", display=False)
     glue(
         f"paper-js-{m}-{t}",
         "{:.3f} ± {:.3f}".format(*PAPER_LONG_HORIZON[(m, t)]["js_500"]),
         display=False,
     )
 glue("js-max", f"{JS_MAX:.3f}", display=False)
+calibration = [row["js_500_calibration_mean"] for row in rows]
+glue("cal-min", f"{min(calibration):.3f}", display=False)
+glue("cal-max", f"{max(calibration):.3f}", display=False)
 
 # %% [markdown]
 # The tuned readouts' JS distances are {glue:text}`js-vn-18` (VN, τ = 18),
@@ -174,7 +176,8 @@ glue("js-max", f"{JS_MAX:.3f}", display=False)
 # {glue:text}`js-nonvn-21` (non-VN, τ = 21); the paper reports
 # {glue:text}`paper-js-vn-18`, {glue:text}`paper-js-vn-21`, {glue:text}`paper-js-nonvn-18`
 # and {glue:text}`paper-js-nonvn-21`. The calibration distances between two true windows
-# are {glue:text}`cal-vn-18` (τ = 18) and {glue:text}`cal-vn-21` (τ = 21), and a diverged
+# range from {glue:text}`cal-min` to {glue:text}`cal-max` over the four cases (each case
+# predicts a different window, because its training length differs), and a diverged
 # run scores the maximum {glue:text}`js-max`. A spectrum-level comparison is therefore
 # only informative next to the calibration: two stretches of the same chaotic series
 # already differ by that much under this estimator.
