@@ -46,7 +46,7 @@ configs = [
 records = run_many(configs, progress=False)
 by_size = {n: [r for r in records if r["config"]["n_nodes"] == n] for n in sizes}
 
-# %%
+# %% tags=["hide-input"]
 lines = [
     "| nodes | realisations | features | autonomous accuracy T=100 | NRMSE T=500 | valid steps "
     "| diverged | wall per run (s) |",
@@ -75,7 +75,7 @@ for ax in axes:
     ax.set_xticks(sizes, [str(n) for n in sizes])
     ax.minorticks_off()
     ax.set_xlabel("network nodes")
-axes[0].set(ylabel="autonomous accuracy (T = 100)", ylim=(0, 1.02))
+axes[0].set(ylabel="autonomous accuracy (T = 100)", ylim=(None, 1.0))
 axes[1].set(ylabel="valid prediction time (steps)")
 glue("fig-size", fig, display=False)
 plt.close(fig)
