@@ -167,11 +167,16 @@ def summarise(records: Iterable[dict]) -> dict:
     return out
 
 
-def write_table(rows: list[dict], path: str | Path) -> None:
-    """Write summary rows (flat dicts) as CSV and JSON next to each other."""
+def write_table(rows: list[dict], path: str | Path, provenance: dict | None = None) -> None:
+    """Write summary rows (flat dicts) as CSV and JSON next to each other.
+
+    The JSON holds the list of rows, or ``{"rows": ..., "provenance": ...}`` when a
+    provenance record is given.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.with_suffix(".json").write_text(json.dumps(rows, indent=2))
+    body = rows if provenance is None else {"rows": rows, "provenance": provenance}
+    path.with_suffix(".json").write_text(json.dumps(body, indent=2))
     keys: list[str] = []
     for r in rows:
         keys += [k for k in r if k not in keys]

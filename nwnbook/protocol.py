@@ -22,13 +22,12 @@ Hyperparameter sources (:data:`SOURCES`): ``best`` (the study's best trial), ``d
 
 from __future__ import annotations
 
-import csv
 import json
 import math
 import time
 from pathlib import Path
 
-from .evaluate import EVALUATION_SEEDS, run_many, summarise
+from .evaluate import EVALUATION_SEEDS, SUMMARY_KEYS, run_many, summarise, write_table
 from .profiles import get_profile
 from .provenance import cpu_clock, provenance
 
@@ -246,21 +245,6 @@ def load_evaluation(
     return json.loads(path.read_text())
 
 
-_COLUMNS = (
-    "train_accuracy",
-    "accuracy_100",
-    "train_nrmse",
-    "nrmse_100",
-    "nrmse_500",
-    "js_500",
-    "js_500_calibration",
-    "floor_mean_accuracy_100",
-    "floor_last_value_accuracy_100",
-    "valid_steps",
-    "valid_lyapunov_times",
-)
-
-
 def table_rows(evaluations: list[dict]) -> list[dict]:
     """One flat row per evaluation: mean and s.d. of each metric, the paper's values."""
     rows = []
@@ -274,7 +258,7 @@ def table_rows(evaluations: list[dict]) -> list[dict]:
             "n": s["n"],
             "diverged": s["diverged"],
         }
-        for col in _COLUMNS:
+        for col in SUMMARY_KEYS:
             if col in s:
                 row[f"{col}_mean"] = s[col]["mean"]
                 row[f"{col}_sd"] = s[col]["sd"]
@@ -339,14 +323,7 @@ def write_tables(evaluations: list[dict], stem: str | Path, meta: dict | None = 
     stem.parent.mkdir(parents=True, exist_ok=True)
     rows = table_rows(evaluations)
     info = provenance(meta or {})
-    stem.with_suffix(".json").write_text(json.dumps({"rows": rows, "provenance": info}, indent=2))
-    keys: list[str] = []
-    for r in rows:
-        keys += [k for k in r if k not in keys]
-    with stem.with_suffix(".csv").open("w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=keys)
-        writer.writeheader()
-        writer.writerows(rows)
+    write_table(rows, stem, provenance=info)
     seeds = sorted({s for ev in evaluations for s in ev["seeds"]})
     text = (
         "# Table 1 recomputed (mean ± s.d. over realisations)\n\n"
