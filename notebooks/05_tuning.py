@@ -21,7 +21,9 @@
 # diverged run scores −1 and the trial still completes. The first trial of every study
 # is the hand-picked default, so tuning cannot report worse than the defaults on its own
 # realisations; whether that carries over to fresh realisations is what the previous
-# chapters measured.
+# chapters measured. After eight trials a median pruner stops a trial after one or two
+# of its realisations when its running mean is below the median of the earlier trials
+# at that point; a pruned trial counts towards the budget and cannot be the best.
 
 # %% tags=["remove-cell"]
 import warnings
@@ -57,9 +59,10 @@ studies = {
 }
 for st in studies.values():
     done = st.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
-    other = len(st.trials) - len(done)
+    pruned = st.get_trials(deepcopy=False, states=(TrialState.PRUNED,))
+    other = len(st.trials) - len(done) - len(pruned)
     print(
-        f"{st.study_name:24s} {len(done)} finished trials"
+        f"{st.study_name:24s} {len(done)} completed and {len(pruned)} pruned trials"
         + (f" ({other} left unfinished by an interrupted worker)" if other else "")
         + f", best {st.best_value:.3f} (trial {st.best_trial.number})"
     )
@@ -104,8 +107,9 @@ glue("space-name", PROFILE.space, display=False)
 # %% [markdown]
 # ```{glue:figure} fig-history
 # :name: fig-history
-# Tuning accuracy of every finished trial (blue; negative values, from diverged runs,
-# drawn at 0) and the best so far (red). The circled first trial is the defaults.
+# Tuning accuracy of every completed trial (blue; negative values, from diverged runs,
+# drawn at 0; pruned trials are not shown) and the best so far (red). The circled first
+# trial is the defaults.
 # ```
 #
 # ## Where the good trials lie

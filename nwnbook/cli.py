@@ -232,6 +232,7 @@ def _cmd_tune(args) -> int:
         space=args.space,
         workers=args.workers,
         seed=args.seed,
+        prune=not args.no_prune,
     )
     print(json.dumps(summary, indent=2))
     return 0
@@ -375,6 +376,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--study", help="study name (default <method>-tau<tau>-<space>-<profile>)")
     p.add_argument("--workers", type=_positive_int, default=1, help="local worker processes")
     p.add_argument("--seed", type=_nonneg_int, default=0, help="sampler seed")
+    p.add_argument("--no-prune", action="store_true", help="never prune a trial early")
     p.add_argument(
         "--resume",
         action="store_true",

@@ -5,7 +5,9 @@ closed-loop accuracy over T = 100 on the profile's *tuning* realisations
 (:data:`nwnbook.profiles.TUNING_SEEDS`, never evaluated on); a diverged run counts as
 accuracy -1, so the trial still completes. The first trial of a new study is the
 project defaults clipped into the space (:func:`start_params`); TPE takes over after
-it. No pruner: a trial is only three runs, and a diverging run already stops early.
+it. A median pruner (after :data:`PRUNE_STARTUP` trials) stops a trial after one or two
+realisations when its running mean is below the median of earlier trials at that point;
+pruned trials count towards the budget, and only completed trials can be the best.
 Search spaces are data (:data:`SPACES`):
 
 ``paper``
@@ -158,15 +160,37 @@ def make_storage(storage: str | None, profile: Profile, results: Path = Path("re
     return optuna.storages.JournalStorage(optuna.storages.journal.JournalFileBackend(str(path)))
 
 
-def objective(method: str, tau: int, params: dict, profile: Profile) -> tuple[float, dict]:
-    """Mean accuracy (T = 100) of ``params`` over the profile's tuning realisations."""
+def objective(
+    method: str, tau: int, params: dict, profile: Profile, trial=None
+) -> tuple[float, dict]:
+    """Mean accuracy (T = 100) of ``params`` over the profile's tuning realisations.
+
+    With an Optuna ``trial``, the running mean is reported after each realisation but
+    the last, and the trial is pruned (``optuna.TrialPruned``, after its partial results
+    are stored as user attributes) when the study's pruner says so.
+    """
+    import optuna
+
     config = profile.configure(method, tau, params, horizon=100)
     accs, diverged = [], 0
-    for seed in profile.tuning_seeds:
+    seeds = profile.tuning_seeds
+    for i, seed in enumerate(seeds):
         m = run_experiment(config.with_seed(seed)).metrics
         accs.append(m["accuracy_100"])
         diverged += bool(m["diverged"])
+        if trial is not None and i < len(seeds) - 1:
+            trial.report(float(np.mean(accs)), step=i)
+            if trial.should_prune():
+                trial.set_user_attr("accuracies", accs)
+                trial.set_user_attr("diverged", diverged)
+                raise optuna.TrialPruned(f"pruned after {i + 1} of {len(seeds)} realisations")
     return float(np.mean(accs)), {"accuracies": accs, "diverged": diverged}
+
+
+PRUNE_STARTUP = 8
+"""Trials that finish unpruned before the median pruner starts (per study)."""
+FINISHED = ("COMPLETE", "PRUNED")
+"""Trial states that count towards a study's trial budget."""
 
 
 def start_params(method: str, tau: int, profile: Profile, space: str) -> dict:
@@ -181,31 +205,44 @@ def start_params(method: str, tau: int, profile: Profile, space: str) -> dict:
     return out
 
 
+def _states():
+    from optuna.trial import TrialState
+
+    return tuple(TrialState[s] for s in FINISHED)
+
+
 def _optimise(
-    method, tau, trials, quota, profile_name, storage, name, space, sampler_seed, progress
+    method, tau, trials, quota, profile_name, storage, name, space, sampler_seed, progress, prune
 ):
     import optuna
-    from optuna.trial import TrialState
     from threadpoolctl import threadpool_limits
 
     profile = get_profile(profile_name)
     dims = _space(space, method)
+    pruner = (
+        optuna.pruners.MedianPruner(n_startup_trials=PRUNE_STARTUP)
+        if prune
+        else optuna.pruners.NopPruner()
+    )
     study = optuna.load_study(
         study_name=name,
         storage=make_storage(storage, profile),
         sampler=optuna.samplers.TPESampler(seed=sampler_seed),
+        pruner=pruner,
     )
 
     def run(trial) -> float:
         params = {d.name: d.suggest(trial) for d in dims}
         t0 = time.perf_counter()
-        value, info = objective(method, tau, params, profile)
+        try:
+            value, info = objective(method, tau, params, profile, trial=trial)
+        finally:
+            trial.set_user_attr("wall_s", time.perf_counter() - t0)
         trial.set_user_attr("accuracies", info["accuracies"])
         trial.set_user_attr("diverged", info["diverged"])
-        trial.set_user_attr("wall_s", time.perf_counter() - t0)
         return value
 
-    stop = optuna.study.MaxTrialsCallback(trials, states=(TrialState.COMPLETE,))
+    stop = optuna.study.MaxTrialsCallback(trials, states=_states())
     with threadpool_limits(1):
         study.optimize(run, n_trials=quota, callbacks=[stop], show_progress_bar=progress)
 
@@ -226,6 +263,7 @@ def tune(
     seed: int = 0,
     results: str | Path = "results",
     progress: bool = False,
+    prune: bool = True,
 ) -> dict:
     """Run (or continue) a study until it holds ``trials`` finished trials.
 
@@ -248,6 +286,9 @@ def tune(
         Results root holding the default journal (``<results>/<profile>/optuna.journal``).
     progress : bool
         Optuna's progress bar (of the first local worker's share).
+    prune : bool
+        Median pruning after each tuning realisation once :data:`PRUNE_STARTUP` trials
+        have finished; a pruned trial counts towards ``trials`` (:data:`FINISHED`).
     seed : int
         Sampler seed; worker ``k`` of a run that finds ``done`` finished trials uses
         ``seed + done + 1000 k``.
@@ -278,7 +319,7 @@ def tune(
     )
     if not study.get_trials(deepcopy=False):
         study.enqueue_trial(start_params(method, tau, prof, space))
-    done = len(study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,)))
+    done = len(study.get_trials(deepcopy=False, states=_states()))
     remaining = max(0, trials - done)
     # Each local worker gets its share of the remaining trials, so the study ends with
     # exactly `trials` finished trials; a worker that dies leaves its share to a rerun.
@@ -297,6 +338,7 @@ def tune(
             space,
             seed + done + 1000 * k,
             progress and k == 0,
+            prune,
         )
         for k, q in enumerate(quotas)
         if q > 0
@@ -311,6 +353,7 @@ def tune(
         for p in procs:
             p.join()
     study = optuna.load_study(study_name=name, storage=store)
+    finished = study.get_trials(deepcopy=False, states=_states())
     complete = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
     best = study.best_trial if complete else None
     return {
@@ -318,11 +361,12 @@ def tune(
         "storage": storage,
         "space": space,
         "profile": prof.name,
-        "finished_trials": len(complete),
+        "finished_trials": len(finished),
+        "pruned_trials": len(finished) - len(complete),
         "best_value": best.value if best else None,
         "best_params": best.params if best else None,
         "trials_run_now": remaining,
         "wall_s": time.perf_counter() - wall0,
         "cpu_s": cpu_clock() - cpu0,
-        "trial_wall_s_total": float(sum(t.user_attrs.get("wall_s", 0.0) for t in complete)),
+        "trial_wall_s_total": float(sum(t.user_attrs.get("wall_s", 0.0) for t in finished)),
     }

@@ -170,3 +170,42 @@ def test_two_workers_share_a_postgresql_study():
     study = optuna.load_study(study_name=name, storage=url)
     numbers = [t.number for t in study.get_trials(states=(TrialState.COMPLETE,))]
     assert out["finished_trials"] == 4 and sorted(numbers) == list(range(4))
+
+
+class _PruningTrial:
+    """A stand-in for an Optuna trial whose pruner always says stop."""
+
+    def __init__(self):
+        self.reported, self.user_attrs = [], {}
+
+    def report(self, value, step):
+        self.reported.append((step, value))
+
+    def should_prune(self):
+        return True
+
+    def set_user_attr(self, key, value):
+        self.user_attrs[key] = value
+
+
+def test_a_pruned_trial_stops_after_its_first_realisation_and_keeps_its_result():
+    from nwnbook.tuning import objective
+
+    trial = _PruningTrial()
+    with pytest.raises(optuna.TrialPruned):
+        objective("nonvn", 18, {}, get_profile("smoke"), trial=trial)
+    assert [step for step, _ in trial.reported] == [0]
+    assert len(trial.user_attrs["accuracies"]) == 1
+
+
+def test_pruned_trials_count_towards_the_budget(tmp_path, monkeypatch):
+    import nwnbook.tuning as tuning
+
+    monkeypatch.setattr(tuning, "PRUNE_STARTUP", 1)
+    store = str(tmp_path / "s.journal")
+    out = tune("nonvn", 18, trials=6, profile="smoke", storage=store, name="p")
+    study = optuna.load_study(study_name="p", storage=make_storage(store, get_profile("smoke")))
+    states = [t.state for t in study.trials]
+    assert out["finished_trials"] == 6 == len(states)
+    assert set(states) <= {TrialState.COMPLETE, TrialState.PRUNED}
+    assert out["pruned_trials"] == states.count(TrialState.PRUNED)
