@@ -140,3 +140,12 @@ def test_cli_evaluate_prints_the_table_and_refuses_a_missing_study(tmp_path, cap
     assert (tmp_path / "smoke" / "table-vn-tau18-default.md").exists()
     assert main([*base, "--results", str(tmp_path / "none")]) == 2
     assert "no study" in capsys.readouterr().err
+
+
+def test_cli_reproduce_writes_the_tables_and_refuses_an_unknown_profile(tmp_path, capsys):
+    args = ["reproduce", "--results", str(tmp_path), "--quiet", "--params", "default"]
+    assert main([*args, "--profile", "smoke", "--workers", "1"]) == 0
+    assert "| 21 | Non-VN | default |" in capsys.readouterr().out
+    assert (tmp_path / "smoke" / "table1.md").exists()
+    assert main([*args, "--profile", "huge"]) == 2
+    assert "profile must be one of" in capsys.readouterr().err
