@@ -35,11 +35,12 @@ import optuna
 from IPython.display import Markdown, display
 from myst_nb import glue
 
-from nwnbook.metrics import JS_MAX, delay_embed, normalised_psd
+from nwnbook.metrics import JS_MAX, delay_embed, normalised_psd, nrmse
 from nwnbook.profiles import book_profile, results_root
 from nwnbook.protocol import (
     CASES,
     PAPER_LONG_HORIZON,
+    PAPER_TABLE1,
     load_evaluation,
     reproduce,
     table_markdown,
@@ -181,3 +182,70 @@ glue("cal-max", f"{max(calibration):.3f}", display=False)
 # run scores the maximum {glue:text}`js-max`. A spectrum-level comparison is therefore
 # only informative next to the calibration: two stretches of the same chaotic series
 # already differ by that much under this estimator.
+
+# %% [markdown]
+# ## Error against the horizon
+#
+# The paper reports two horizons, T = 100 and T = 500, and names longer horizons as an
+# open question. The saved trajectories give the whole curve: the NRMSE over the first
+# $T$ autonomous steps for every $T$, one line per evaluation realisation (a diverged
+# run's line ends where it was stopped), with the paper's two points. The top axis
+# counts Lyapunov times, $T \lambda_\max$, with the exponent computed by
+# `nwnbook.mackey_glass.lyapunov_exponent`.
+
+# %% tags=["hide-input"]
+horizons = np.arange(10, 501)
+fig, axes = plt.subplots(2, 2, figsize=(9.5, 6), sharex=True, sharey=True, constrained_layout=True)
+for ax, (method, tau) in zip(axes.T.ravel(), CASES, strict=True):
+    ev = evaluations[(method, tau)]
+    folder = RESULTS / PROFILE.name / "evaluation" / "runs" / ev["source"]
+    for rec in ev["records"]:
+        run = np.load(folder / rec["file"])
+        stop = rec["metrics"]["diverged_at"] or 500
+        ts = horizons[horizons <= stop]
+        err = [nrmse(run["y_true"][:T], run["y_pred"][:T]) for T in ts]
+        ax.plot(ts, err, color="tab:red", lw=0.9, alpha=0.7)
+        if stop < 500:
+            ax.plot(ts[-1:], err[-1:], "x", color="k", ms=6)
+    paper = {
+        100: PAPER_TABLE1[(method, tau)]["nrmse_100"],
+        500: PAPER_LONG_HORIZON[(method, tau)]["nrmse_500"],
+    }
+    ax.errorbar(
+        list(paper),
+        [v[0] for v in paper.values()],
+        [v[1] for v in paper.values()],
+        fmt="s",
+        color="k",
+        capsize=3,
+        label="paper",
+    )
+    floor = 1 - ev["records"][0]["metrics"]["floor_mean_accuracy_500"]
+    ax.axhline(floor, color="0.5", ls=":", lw=1, label="predict the training mean (T = 500)")
+    lyap = ev["records"][0]["metrics"]["lyapunov_exponent"]
+    top = ax.secondary_xaxis("top", functions=(lambda t, k=lyap: t * k, lambda x, k=lyap: x / k))
+    top.set_xlabel("Lyapunov times", fontsize=8)
+    ax.set(title=f"{LABEL[method]}, τ = {tau}", ylim=(0, 0.6))
+    ax.title.set_fontsize(10)
+axes[1, 0].set_xlabel("horizon T (steps)")
+axes[1, 1].set_xlabel("horizon T (steps)")
+axes[0, 0].set_ylabel("NRMSE over the first T steps")
+axes[1, 0].set_ylabel("NRMSE over the first T steps")
+axes[0, 0].legend(fontsize=8, loc="upper left")
+glue("fig-horizon", fig, display=False)
+plt.close(fig)
+
+# %% [markdown]
+# ```{glue:figure} fig-horizon
+# :name: fig-horizon
+# NRMSE over the first T autonomous steps for each evaluation realisation (red; a cross
+# marks a run stopped for divergence), with the paper's T = 100 and T = 500 values
+# (black) and the NRMSE of predicting the training mean over 500 steps (dotted). VN
+# top, non-VN bottom; τ = 18 left, τ = 21 right.
+# ```
+#
+# {numref}`fig-horizon` shows how the error grows with the horizon and where it
+# levels off; the dotted line is the NRMSE over 500 steps of a prediction that only
+# repeats the training mean. Where a curve has reached that level, the pointwise error
+# no longer distinguishes a good model from none, and the attractor and the spectrum
+# above are the meaningful comparison.
