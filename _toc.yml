@@ -16,7 +16,7 @@ parts:
       - file: notebooks/05_tuning
   - caption: Beyond the paper
     chapters:
-      - file: notebooks/07_network_size
+      - file: notebooks/07_open_questions
   - caption: Reproducibility
     chapters:
       - file: book/reproduction

@@ -179,6 +179,7 @@ _OVERRIDES = {
     "period": float,
     "n_readout": int,
     "n_virtual": int,
+    "nonvn_nodes": int,
     "scheme": str,
     "normalisation": str,
     "washout": int,

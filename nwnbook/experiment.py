@@ -95,6 +95,10 @@ class ExperimentConfig:
         Virtual nodes per readout node (20 in the paper).
     n_readout : int
         VN readout nodes ``N_r,VN`` (chosen, seeded, among the free nodes).
+    nonvn_nodes : int or None
+        non-VN readout nodes (a seeded choice among the free nodes, as for VN); ``None``
+        (default): every free node, as in the paper. The paper names readout selection
+        for non-VN as an open question.
     scheme, normalisation : str
         See :mod:`nwnbook.inputs`.
     washout : int
@@ -123,6 +127,7 @@ class ExperimentConfig:
     period: float = 0.05
     n_virtual: int = 20
     n_readout: int = 450
+    nonvn_nodes: int | None = None
     scheme: str = "weighted"
     normalisation: str = "centred"
     washout: int = 200
@@ -165,6 +170,14 @@ class ExperimentConfig:
             raise ValueError(f"ridge must be a finite number >= 0, got {self.ridge!r}")
         InputScheme(self.scheme, self.alpha, self.normalisation)  # validates those three
         free = self.n_nodes - self.n_inputs - 1
+        if self.nonvn_nodes is not None and (
+            isinstance(self.nonvn_nodes, bool)
+            or not isinstance(self.nonvn_nodes, (int, np.integer))
+            or not 1 <= self.nonvn_nodes <= free
+        ):
+            raise ValueError(
+                f"nonvn_nodes must be None or an integer in [1, {free}], got {self.nonvn_nodes!r}"
+            )
         if self.method == "vn" and self.n_readout > free:
             raise ValueError(
                 f"n_readout must lie in [1, {free}] (nodes that are neither input nor ground), "
@@ -310,6 +323,8 @@ def run_experiment(
     free = np.setdiff1d(np.arange(net.n_nodes), np.concatenate([inputs, ground]))
     if c.method == "vn":
         nodes = select_readout_nodes(free, c.n_readout, seed=c.electrode_seed)
+    elif c.nonvn_nodes is not None:
+        nodes = select_readout_nodes(free, c.nonvn_nodes, seed=c.electrode_seed)
     else:
         nodes = free
     imap = make_input_map(

@@ -86,6 +86,13 @@ def test_a_divergence_after_step_100_keeps_the_t100_score():
     assert m["js_500"] == JS_MAX
 
 
+def test_a_nonvn_readout_can_use_a_seeded_subset_of_the_free_nodes():
+    cfg = ExperimentConfig("nonvn", 18, nonvn_nodes=12, **SMALL)
+    r = run_experiment(cfg)
+    assert r.info["readout_nodes"] == 12 and r.info["n_features"] == 12
+    assert run_experiment(cfg).metrics["accuracy_100"] == r.metrics["accuracy_100"]
+
+
 def test_vn_features_are_virtual_nodes_times_readout_nodes():
     cfg = ExperimentConfig(
         "vn", 18, alpha=0.5, ridge=1e-3, period=0.05, n_readout=12, **{**SMALL, "horizon": 120}
@@ -120,6 +127,8 @@ def test_paper_presets_carry_the_papers_hyperparameters():
         ({"method": "vn", "n_readout": 480}, "n_readout must lie in"),
         ({"alpha": -1}, "alpha"),
         ({"ridge": float("nan")}, "ridge"),
+        ({"nonvn_nodes": 0}, "nonvn_nodes"),
+        ({"nonvn_nodes": 475}, "nonvn_nodes"),
     ],
 )
 def test_bad_configurations_are_refused_by_name(kwargs, message):

@@ -12,9 +12,13 @@
 # ---
 
 # %% [markdown]
-# # Beyond the paper: network size
+# # Beyond the paper: network size and readout selection
 #
-# The paper fixes the network at 500 nodes and names size as an open question. A larger
+# The paper names open questions; two of them are cheap to start on with the package.
+#
+# ## Network size
+#
+# The paper fixes the network at 500 nodes. A larger
 # network gives the non-VN readout more features and the reservoir more internal
 # paths, at a higher simulation cost. This chapter runs the non-VN readout at τ = 18,
 # with its default hyperparameters (not re-tuned per size), on networks of several
@@ -94,3 +98,56 @@ plt.close(fig)
 # size (`nwnbook tune` with `n_nodes` changed in a profile). The simulation cost per
 # run grows faster than the node count (the last column; `nwnbook bench` measures the
 # solver alone).
+
+# %% [markdown]
+# ## Readout selection for non-VN
+#
+# The non-VN readout uses every free node (474 at 500 nodes). The paper asks whether a
+# selection of readout nodes would do as well. `ExperimentConfig.nonvn_nodes` draws a
+# seeded random subset of the free nodes (the same rule as the VN readout nodes); here
+# the same non-VN τ = 18 defaults run with subsets of several sizes on the paper-size
+# network of the profile.
+
+# %%
+free = base.n_nodes - base.n_inputs - 1
+counts = (5, 10, None) if PROFILE.name == "smoke" else (25, 50, 100, 200, None)
+configs = [
+    replace(base, nonvn_nodes=k).with_seed(seed)
+    for k in counts
+    for seed in EVALUATION_SEEDS[: PROFILE.n_eval_seeds]
+]
+subset_records = run_many(configs, progress=False)
+by_count = {k: [r for r in subset_records if r["config"]["nonvn_nodes"] == k] for k in counts}
+
+# %% tags=["hide-input"]
+fig, ax = plt.subplots(figsize=(5.5, 3.4), constrained_layout=True)
+for k, recs in by_count.items():
+    n = free if k is None else k
+    acc = np.array([r["metrics"]["accuracy_100"] for r in recs])
+    ax.scatter(np.full(acc.size, n), np.clip(acc, 0, 1), color="tab:red", s=18)
+    ax.scatter([n], [np.mean(np.clip(acc, 0, 1))], marker="_", s=300, color="k")
+ax.set_xscale("log")
+ticks = [free if k is None else k for k in counts]
+ax.set_xticks(ticks, [str(t) for t in ticks])
+ax.minorticks_off()
+ax.set(
+    xlabel="readout nodes (all free nodes on the right)",
+    ylabel="autonomous accuracy (T = 100)",
+    ylim=(None, 1.0),
+)
+glue("fig-readout-selection", fig, display=False)
+plt.close(fig)
+glue("free-nodes", free, display=False)
+
+# %% [markdown]
+# ```{glue:figure} fig-readout-selection
+# :name: fig-readout-selection
+# Non-VN readout at τ = 18 (defaults) from random subsets of the free nodes: one dot
+# per realisation, the bar is the mean (diverged runs drawn at 0).
+# ```
+#
+# {numref}`fig-readout-selection` uses random subsets; a selection by a criterion
+# (nodes far from the inputs, nodes with the most varied voltages, greedy forward
+# selection on training data) is the natural next step, and the ridge penalty was not
+# re-tuned for the smaller feature sets. With all {glue:text}`free-nodes` free nodes the
+# readout is the paper's non-VN.
