@@ -29,13 +29,12 @@ from matplotlib.colors import LogNorm
 from myst_nb import glue
 
 from nwnbook import JunctionParams, Record, Simulator, choose_electrodes, paper_network
+from nwnbook.book import chapter_setup
 from nwnbook.inputs import InputScheme, Normaliser, make_input_map
 from nwnbook.mackey_glass import MackeyGlass, mackey_glass
 from nwnbook.network import PAPER_DEGREE_SD, PAPER_EDGES, PAPER_NODES
-from nwnbook.profiles import book_profile
 
-PROFILE = book_profile()
-plt.rcParams.update({"figure.dpi": 110, "axes.spines.top": False, "axes.spines.right": False})
+PROFILE, _ = chapter_setup()
 
 # %% [markdown]
 # ## The wire drop

@@ -27,13 +27,12 @@ import numpy as np
 from myst_nb import glue
 
 from nwnbook import JunctionParams, Record, Simulator, choose_electrodes, paper_network
+from nwnbook.book import chapter_setup
 from nwnbook.inputs import InputScheme, Normaliser, make_input_map
 from nwnbook.mackey_glass import MackeyGlass, mackey_glass
 from nwnbook.metrics import decay_time
-from nwnbook.profiles import book_profile
 
-PROFILE = book_profile()
-plt.rcParams.update({"figure.dpi": 110, "axes.spines.top": False})
+PROFILE, _ = chapter_setup()
 
 # %% [markdown]
 # The drive is the mean-centred series on all input electrodes at once (`uniform`,

@@ -30,18 +30,12 @@
 # electrodes and input weights) that were never used for tuning.
 
 # %% tags=["remove-cell"]
-import warnings
-
-from tqdm import TqdmWarning
-
-warnings.filterwarnings("ignore", category=TqdmWarning)  # optuna imports tqdm.auto
 import matplotlib.pyplot as plt
 import numpy as np
-import optuna
 from IPython.display import Markdown, display
 from myst_nb import glue
 
-from nwnbook.profiles import book_profile, results_root
+from nwnbook.book import LABEL, chapter_setup
 from nwnbook.protocol import (
     CASES,
     PAPER_TABLE1,
@@ -51,11 +45,7 @@ from nwnbook.protocol import (
     table_rows,
 )
 
-optuna.logging.set_verbosity(optuna.logging.WARNING)
-PROFILE = book_profile()
-RESULTS = results_root()
-plt.rcParams.update({"figure.dpi": 110, "axes.spines.top": False, "axes.spines.right": False})
-LABEL = {"vn": "VN", "nonvn": "non-VN"}
+PROFILE, RESULTS = chapter_setup()
 
 # %% [markdown]
 # `reproduce` runs (or, when its results exist, reads) the whole protocol of the

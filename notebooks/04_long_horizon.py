@@ -24,19 +24,13 @@
 # whose closed loop ran for 500 steps.
 
 # %% tags=["remove-cell"]
-import warnings
-
-from tqdm import TqdmWarning
-
-warnings.filterwarnings("ignore", category=TqdmWarning)  # optuna imports tqdm.auto
 import matplotlib.pyplot as plt
 import numpy as np
-import optuna
 from IPython.display import Markdown, display
 from myst_nb import glue
 
+from nwnbook.book import LABEL, chapter_setup
 from nwnbook.metrics import JS_MAX, delay_embed, normalised_psd, nrmse
-from nwnbook.profiles import book_profile, results_root
 from nwnbook.protocol import (
     CASES,
     PAPER_LONG_HORIZON,
@@ -47,11 +41,7 @@ from nwnbook.protocol import (
     table_rows,
 )
 
-optuna.logging.set_verbosity(optuna.logging.WARNING)
-PROFILE = book_profile()
-RESULTS = results_root()
-plt.rcParams.update({"figure.dpi": 110, "axes.spines.top": False, "axes.spines.right": False})
-LABEL = {"vn": "VN", "nonvn": "non-VN"}
+PROFILE, RESULTS = chapter_setup()
 
 # %%
 reproduce(PROFILE.name, results=RESULTS, progress=False)  # reads the results when they exist

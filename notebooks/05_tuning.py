@@ -38,15 +38,11 @@ from IPython.display import Markdown, display
 from myst_nb import glue
 from optuna.trial import TrialState
 
-from nwnbook.profiles import book_profile, results_root
+from nwnbook.book import LABEL, chapter_setup
 from nwnbook.protocol import CASES, load_evaluation, reproduce
 from nwnbook.tuning import SPACES, make_storage, study_name
 
-optuna.logging.set_verbosity(optuna.logging.WARNING)
-PROFILE = book_profile()
-RESULTS = results_root()
-plt.rcParams.update({"figure.dpi": 110, "axes.spines.top": False, "axes.spines.right": False})
-LABEL = {"vn": "VN", "nonvn": "non-VN"}
+PROFILE, RESULTS = chapter_setup()
 
 # %%
 reproduce(PROFILE.name, results=RESULTS, progress=False)  # reads the results when they exist

@@ -20,18 +20,13 @@
 
 # %% tags=["remove-cell"]
 import json
-import warnings
 
-from tqdm import TqdmWarning
-
-warnings.filterwarnings("ignore", category=TqdmWarning)  # optuna imports tqdm.auto
 import matplotlib.pyplot as plt
 import numpy as np
-import optuna
 from IPython.display import Markdown, display
 from myst_nb import glue
 
-from nwnbook.profiles import book_profile, results_root
+from nwnbook.book import LABEL, chapter_setup
 from nwnbook.protocol import (
     CASES,
     PAPER_LONG_HORIZON,
@@ -40,10 +35,7 @@ from nwnbook.protocol import (
     reproduce,
 )
 
-optuna.logging.set_verbosity(optuna.logging.WARNING)
-PROFILE = book_profile()
-RESULTS = results_root()
-LABEL = {"vn": "VN", "nonvn": "non-VN"}
+PROFILE, RESULTS = chapter_setup()
 
 # %% tags=["hide-input"]
 reproduce(PROFILE.name, results=RESULTS, progress=False)  # reads the results when they exist

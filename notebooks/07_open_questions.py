@@ -33,11 +33,10 @@ import numpy as np
 from IPython.display import Markdown, display
 from myst_nb import glue
 
+from nwnbook.book import chapter_setup
 from nwnbook.evaluate import EVALUATION_SEEDS, run_many, summarise
-from nwnbook.profiles import book_profile
 
-PROFILE = book_profile()
-plt.rcParams.update({"figure.dpi": 110, "axes.spines.top": False, "axes.spines.right": False})
+PROFILE, _ = chapter_setup()
 
 # %%
 sizes = (30, 40, 60) if PROFILE.name == "smoke" else (250, 500, 1000)
