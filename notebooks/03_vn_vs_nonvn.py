@@ -40,6 +40,7 @@ from nwnbook.protocol import (
     CASES,
     PAPER_TABLE1,
     load_evaluation,
+    median_run,
     reproduce,
     table_markdown,
     table_rows,
@@ -71,14 +72,6 @@ glue("profile-tuning", PROFILE.n_tuning_seeds, display=False)
 glue("profile-eval", PROFILE.n_eval_seeds, display=False)
 
 
-def representative(ev: dict) -> tuple[dict, np.lib.npyio.NpzFile]:
-    """The realisation with the median autonomous accuracy, and its saved trajectories."""
-    recs = sorted(ev["records"], key=lambda r: r["metrics"]["accuracy_100"])
-    rec = recs[(len(recs) - 1) // 2]
-    path = RESULTS / PROFILE.name / "evaluation" / "runs" / ev["source"] / rec["file"]
-    return rec, np.load(path)
-
-
 # %% [markdown]
 # ## Training and autonomous prediction (paper Figs. 3–4)
 
@@ -86,7 +79,7 @@ def representative(ev: dict) -> tuple[dict, np.lib.npyio.NpzFile]:
 for method in ("vn", "nonvn"):
     fig, axes = plt.subplots(2, 1, figsize=(9, 5.2), constrained_layout=True)
     for ax, tau in zip(axes, (18, 21), strict=True):
-        rec, run = representative(evaluations[(method, tau, "best")])
+        rec, run = median_run(evaluations[(method, tau, "best")], "accuracy_100", RESULTS)
         n_show = 100
         t_train = np.arange(-n_show, 0)
         t_auto = np.arange(100)

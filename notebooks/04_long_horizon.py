@@ -36,6 +36,8 @@ from nwnbook.protocol import (
     PAPER_LONG_HORIZON,
     PAPER_TABLE1,
     load_evaluation,
+    load_run,
+    median_run,
     reproduce,
     table_markdown,
     table_rows,
@@ -59,17 +61,10 @@ evaluations = {
 
 
 # %% tags=["hide-input"]
-def median_run(ev):
-    recs = sorted(ev["records"], key=lambda r: r["metrics"]["nrmse_500"])
-    rec = recs[(len(recs) - 1) // 2]
-    folder = RESULTS / PROFILE.name / "evaluation" / "runs" / ev["source"]
-    return rec, np.load(folder / rec["file"])
-
-
 for method in ("vn", "nonvn"):
     fig, axes = plt.subplots(1, 2, figsize=(9, 4.2), constrained_layout=True)
     for ax, tau in zip(axes, (18, 21), strict=True):
-        rec, run = median_run(evaluations[(method, tau)])
+        rec, run = median_run(evaluations[(method, tau)], "nrmse_500", RESULTS)
         true, pred = delay_embed(run["y_true"], lag=tau), delay_embed(run["y_pred"], lag=tau)
         ax.plot(*true.T, color="0.6", lw=0.8, label="true")
         ax.plot(*pred.T, color="tab:red", lw=0.8, label="predicted")
@@ -106,9 +101,8 @@ for method in ("vn", "nonvn"):
 fig, axes = plt.subplots(2, 2, figsize=(9.5, 6), sharex=True, constrained_layout=True)
 for ax, (method, tau) in zip(axes.T.ravel(), CASES, strict=True):
     ev = evaluations[(method, tau)]
-    folder = RESULTS / PROFILE.name / "evaluation" / "runs" / ev["source"]
     for k, rec in enumerate(ev["records"]):
-        run = np.load(folder / rec["file"])
+        run = load_run(ev, rec, RESULTS)
         f, p = normalised_psd(run["y_pred"])
         ax.semilogy(
             f,
@@ -188,9 +182,8 @@ horizons = np.arange(10, 501)
 fig, axes = plt.subplots(2, 2, figsize=(9.5, 6), sharex=True, sharey=True, constrained_layout=True)
 for ax, (method, tau) in zip(axes.T.ravel(), CASES, strict=True):
     ev = evaluations[(method, tau)]
-    folder = RESULTS / PROFILE.name / "evaluation" / "runs" / ev["source"]
     for rec in ev["records"]:
-        run = np.load(folder / rec["file"])
+        run = load_run(ev, rec, RESULTS)
         stop = rec["metrics"]["diverged_at"] or 500
         ts = horizons[horizons <= stop]
         err = [nrmse(run["y_true"][:T], run["y_pred"][:T]) for T in ts]

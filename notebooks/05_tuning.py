@@ -46,7 +46,7 @@ PROFILE, RESULTS = chapter_setup()
 
 # %%
 reproduce(PROFILE.name, results=RESULTS, progress=False)  # reads the results when they exist
-storage = make_storage(str(RESULTS / PROFILE.name / "optuna.journal"), PROFILE)
+storage = make_storage(None, PROFILE, RESULTS)
 studies = {
     (m, t): optuna.load_study(
         study_name=study_name(m, t, PROFILE.space, PROFILE.name), storage=storage

@@ -93,7 +93,7 @@ plt.close(fig)
 #
 # {numref}`fig-size` is a first look, not an answer: the hyperparameters were chosen
 # for 500 nodes, the number of realisations is the profile's, and the ridge penalty
-# that suits 224 features is not the one that suits 974. A fair comparison tunes each
+# that suits 224 features need not suit 974. A fair comparison tunes each
 # size (`nwnbook tune` with `n_nodes` changed in a profile). The simulation cost per
 # run grows faster than the node count (the last column; `nwnbook bench` measures the
 # solver alone).

@@ -38,6 +38,8 @@ __all__ = [
     "SOURCES",
     "evaluate",
     "load_evaluation",
+    "load_run",
+    "median_run",
     "reproduce",
     "resolve_params",
     "table_markdown",
@@ -128,11 +130,11 @@ def resolve_params(
     import optuna
     from optuna.trial import TrialState
 
-    from .tuning import make_storage, study_name
+    from .tuning import journal_path, make_storage, study_name
 
     prof = get_profile(profile)
     name = study or study_name(method, tau, space or prof.space, prof.name)
-    storage = storage or str(Path(results) / prof.name / "optuna.journal")
+    storage = storage or str(journal_path(prof, results))
     try:
         st = optuna.load_study(study_name=name, storage=make_storage(storage, prof))
     except KeyError:
@@ -189,8 +191,8 @@ def evaluate(
     configs = [
         prof.configure(method, tau, params, horizon=500, base=base).with_seed(s) for s in seeds
     ]
-    out_dir = Path(results) / prof.name / "evaluation"
-    path = out_dir / f"{method}-tau{tau}-{source}.json"
+    path = _evaluation_path(method, tau, prof.name, source, results)
+    out_dir = path.parent
     if path.exists() and not force:
         cached = json.loads(path.read_text())
         if cached.get("format") == EVALUATION_FORMAT and cached.get("configs") == [
@@ -227,22 +229,45 @@ def evaluate(
     return {**result, "reused": False}
 
 
+def _evaluation_path(method: str, tau: int, profile: str, source: str, results) -> Path:
+    name = get_profile(profile).name
+    return Path(results) / name / "evaluation" / f"{method}-tau{tau}-{source}.json"
+
+
 def load_evaluation(
     method: str, tau: int, profile: str, source: str = "best", results: str | Path = "results"
 ) -> dict:
     """Read an evaluation written by :func:`evaluate` (a clear error when it is missing)."""
-    path = (
-        Path(results)
-        / get_profile(profile).name
-        / "evaluation"
-        / f"{method}-tau{tau}-{source}.json"
-    )
+    path = _evaluation_path(method, tau, profile, source, results)
     if not path.exists():
         raise ValueError(
             f"no evaluation at {path}: run `nwnbook evaluate --method {method} --tau {tau} "
             f"--profile {profile} --params {source}` (or `nwnbook reproduce`) first"
         )
     return json.loads(path.read_text())
+
+
+def load_run(evaluation: dict, record: dict, results: str | Path = "results"):
+    """The saved trajectories (``y_true``, ``y_pred``, ``y_train_true``, ``y_train_pred``)
+    of one record of an evaluation, as a :class:`numpy.lib.npyio.NpzFile`."""
+    import numpy as np
+
+    path = _evaluation_path(
+        evaluation["method"],
+        evaluation["tau"],
+        evaluation["profile"],
+        evaluation["source"],
+        results,
+    )
+    return np.load(path.parent / "runs" / evaluation["source"] / record["file"])
+
+
+def median_run(evaluation: dict, metric: str, results: str | Path = "results"):
+    """The record with the median ``metric`` (the lower middle for an even count) and its
+    saved trajectories (:func:`load_run`): the realisation a figure shows."""
+    recs = sorted(evaluation["records"], key=lambda r: r["metrics"][metric])
+    rec = recs[(len(recs) - 1) // 2]
+    return rec, load_run(evaluation, rec, results)
 
 
 def table_rows(evaluations: list[dict]) -> list[dict]:

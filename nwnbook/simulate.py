@@ -42,15 +42,15 @@ from .network import NanowireNetwork
 __all__ = ["Record", "SimulationResult", "Simulator", "SolverOptions", "default_drive", "simulate"]
 
 _FACTOR_MAX_FREE = 750
-# Refresh cost of each preconditioner in PCG iterations per free node, measured at 474
-# free nodes: Cholesky 1.3-1.9 ms vs ~57 us an iteration; inverse 4.6-5.7 ms vs ~45 us.
-_MOVED_REL = 0.5
 # A junction whose conductance changed by more than this fraction in one step counts as
 # moved. Every moved junction is a rank-one change of L_ff, which can cost the stale
 # preconditioner up to one more PCG iteration per solve until the next refresh, so the
 # loop also refreshes once the moved junctions since the last refresh reach the refresh
 # cost (a predictive rule beside the rent-or-buy one, for drives that switch many
 # junctions at once).
+_MOVED_REL = 0.5
+# Refresh cost of each preconditioner in PCG iterations per free node, measured at 474
+# free nodes: Cholesky 1.3-1.9 ms vs ~57 us an iteration; inverse 4.6-5.7 ms vs ~45 us.
 _REFRESH_FACTOR = {
     "chol": 1 / 16,
     "chol32": 1 / 24,

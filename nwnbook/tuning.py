@@ -49,6 +49,7 @@ from .provenance import cpu_clock
 __all__ = [
     "SPACES",
     "Dimension",
+    "journal_path",
     "make_storage",
     "objective",
     "start_params",
@@ -143,12 +144,17 @@ def study_name(method: str, tau: int, space: str, profile: str) -> str:
     return f"{method}-tau{tau}-{space}-{profile}"
 
 
-def make_storage(storage: str | None, profile: Profile, results: Path = Path("results")):
+def journal_path(profile: Profile, results: str | Path = "results") -> Path:
+    """The default study storage of a profile: ``<results>/<profile>/optuna.journal``."""
+    return Path(results) / profile.name / "optuna.journal"
+
+
+def make_storage(storage: str | None, profile: Profile, results: str | Path = "results"):
     """An Optuna storage: the journal file of the profile, or the given URL / file path."""
     import optuna
 
     if storage is None:
-        path = results / profile.name / "optuna.journal"
+        path = journal_path(profile, results)
     elif "://" in storage:
         try:
             return optuna.storages.RDBStorage(storage)
@@ -312,7 +318,7 @@ def tune(
         raise ValueError(f"trials and workers must be >= 1, got {trials} and {workers}")
     name = name or study_name(method, tau, space, prof.name)
     if storage is None:  # workers get the concrete journal path, whatever their cwd
-        storage = str(Path(results) / prof.name / "optuna.journal")
+        storage = str(journal_path(prof, results))
     store = make_storage(storage, prof)
     study = optuna.create_study(
         study_name=name, storage=store, direction="maximize", load_if_exists=True

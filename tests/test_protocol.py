@@ -149,3 +149,13 @@ def test_cli_reproduce_writes_the_tables_and_refuses_an_unknown_profile(tmp_path
     assert (tmp_path / "smoke" / "table1.md").exists()
     assert main([*args, "--profile", "huge"]) == 2
     assert "profile must be one of" in capsys.readouterr().err
+
+
+def test_the_median_run_is_the_middle_record_with_its_trajectories(smoke_results):
+    from nwnbook.protocol import median_run
+
+    ev = load_evaluation("vn", 21, "smoke", "best", results=smoke_results)
+    rec, run = median_run(ev, "accuracy_100", results=smoke_results)
+    accs = sorted(r["metrics"]["accuracy_100"] for r in ev["records"])
+    assert rec["metrics"]["accuracy_100"] == accs[(len(accs) - 1) // 2]
+    assert run["y_pred"].shape == (500,)
