@@ -1,22 +1,45 @@
 """nwnbook: a simulated neuromorphic nanowire network as a physical reservoir computer.
 
 The package implements the model and pipeline of *Autonomous Chaotic Time Series
-Prediction using Physical Neuromorphic Networks*: the wire-drop network
-(:mod:`nwnbook.network`), the memristive junction (:mod:`nwnbook.junction`, paper Eq. 1),
-the Kirchhoff solve (:mod:`nwnbook.circuit`) and the time loop
-(:mod:`nwnbook.simulate`).
+Prediction using Physical Neuromorphic Networks* in four layers whose imports run one
+way:
+
+- :mod:`nwnbook.model`: the physics (wire drop, junctions, Kirchhoff solve, time loop);
+- :mod:`nwnbook.task`: the prediction task (series, inputs, readout, metrics, one run);
+- :mod:`nwnbook.pipeline`: budgets, results layout, many runs, tuning, the protocol;
+- :mod:`nwnbook.report`: the book's figure style and figure functions;
+
+and :mod:`nwnbook.cli`, which parses the command line and calls them. Importing
+``nwnbook`` loads the model and the task, not Optuna or matplotlib.
 """
 
-from .circuit import choose_electrodes
-from .junction import JunctionParams, conductance, update_state
-from .network import NanowireNetwork, WireDrop, drop_wires, paper_network
-from .simulate import Record, SimulationResult, Simulator, SolverOptions, simulate
+from .errors import NwnbookError
+from .model import (
+    JunctionParams,
+    NanowireNetwork,
+    Record,
+    SimulationResult,
+    Simulator,
+    SolverOptions,
+    WireDrop,
+    choose_electrodes,
+    conductance,
+    drop_wires,
+    paper_network,
+    simulate,
+    update_state,
+)
+from .task import ExperimentConfig, ExperimentResult, MackeyGlass, run_experiment
 
 __version__ = "0.1.0"
 
 __all__ = [
+    "ExperimentConfig",
+    "ExperimentResult",
     "JunctionParams",
+    "MackeyGlass",
     "NanowireNetwork",
+    "NwnbookError",
     "Record",
     "SimulationResult",
     "Simulator",
@@ -26,6 +49,7 @@ __all__ = [
     "conductance",
     "drop_wires",
     "paper_network",
+    "run_experiment",
     "simulate",
     "update_state",
 ]

@@ -1,4 +1,9 @@
-"""Command line: ``nwnbook network | simulate | predict | tune | evaluate | reproduce | bench``."""
+"""Command line: ``nwnbook network | simulate | predict | tune | evaluate | reproduce | bench``.
+
+This module only parses arguments, calls the package and prints. Bad input
+(:class:`nwnbook.errors.NwnbookError`) becomes one line on stderr and exit code 2; any
+other exception is a bug and shows its traceback.
+"""
 
 from __future__ import annotations
 
@@ -6,12 +11,14 @@ import argparse
 import json
 import os
 import sys
-import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
-__all__ = ["main"]
+from .errors import NwnbookError
+
+__all__ = ["build_parser", "main"]
 
 
 def _positive_int(text: str) -> int:
@@ -44,16 +51,17 @@ def _network_args(p: argparse.ArgumentParser) -> None:
 
 
 def _load_network(args):
-    from .network import NanowireNetwork, paper_network
+    from .model.network import paper_network, read_network
 
     if args.network is None:
         return paper_network(args.seed, n_nodes=args.nodes)
-    path = args.network
-    if not path.exists():
-        raise SystemExit(f"nwnbook: --network {path}: no such file")
-    if path.suffix == ".npy":
-        return NanowireNetwork.from_adjacency(np.load(path), source=f"adjacency:{path.name}")
-    return NanowireNetwork.load(path)
+    return read_network(args.network)
+
+
+def _case(args):
+    from .task import Case
+
+    return Case(args.method, args.tau)
 
 
 def _cmd_network(args) -> int:
@@ -70,95 +78,38 @@ def _cmd_network(args) -> int:
 
 
 def _cmd_simulate(args) -> int:
-    from .circuit import choose_electrodes
-    from .junction import JunctionParams
-    from .provenance import provenance
-    from .simulate import Record, Simulator, SolverOptions, default_drive
+    from .model import JunctionParams, SolverOptions
+    from .pipeline.jobs import simulate_to_file
 
-    net = _load_network(args)
-    inputs, ground = choose_electrodes(net.n_nodes, args.inputs, args.electrode_seed)
-    if args.drive is not None:
-        if not args.drive.exists():
-            raise ValueError(f"--drive {args.drive}: no such file")
-        drive = np.load(args.drive)
-        if drive.ndim == 1:
-            drive = np.repeat(drive[:, None], args.inputs, axis=1)
-    else:
-        drive = default_drive(
-            args.steps, args.inputs, args.dt, seed=args.electrode_seed, amplitude=args.amplitude
-        )
-    params = JunctionParams(decay_stops_at_zero=args.decay_stops_at_zero)
-    sim = Simulator(
-        net,
-        inputs,
-        ground,
-        args.dt,
-        params=params,
-        solver=SolverOptions(preconditioner=args.solver),
-    )
-    t0 = time.perf_counter()
-    res = sim.run(
-        drive,
+    summary = simulate_to_file(
+        _load_network(args),
+        n_inputs=args.inputs,
+        electrode_seed=args.electrode_seed,
+        dt=args.dt,
+        steps=args.steps,
         substeps=args.substeps,
+        drive_file=args.drive,
+        amplitude=args.amplitude,
+        params=JunctionParams(decay_stops_at_zero=args.decay_stops_at_zero),
+        solver=SolverOptions(preconditioner=args.solver),
+        out=args.out,
         progress=not args.quiet,
-        record=Record(nodes="all", conductance=True, network_conductance=True),
     )
-    wall = time.perf_counter() - t0
-    parameters = {
-        "network": net.summary(),
-        "inputs": inputs.tolist(),
-        "ground": ground.tolist(),
-        "dt_s": args.dt,
-        "substeps": args.substeps,
-        "drive": str(args.drive or "default_drive"),
-        "amplitude_V": args.amplitude,
-        "electrode_seed": args.electrode_seed,
-        "junction": params.to_dict(),
-        "solver": sim.mode,
-    }
-    info = provenance(parameters, wall_s=wall, refactors=res.refactors)
-    summary = {
-        "steps": int(res.iterations.size),
-        "wall_s": round(wall, 3),
-        "steps_per_s": round(res.iterations.size / wall, 1),
-        "final_on_fraction": float(np.mean(np.abs(sim.lam) >= params.lambda_crit)),
-        "network_conductance_S": [
-            float(res.network_conductance[0]),
-            float(res.network_conductance[-1]),
-        ],
-    }
-    if args.out:
-        np.savez_compressed(
-            args.out,
-            edges=net.edges,
-            node_voltages=res.node_voltages,
-            conductance=res.conductance,
-            network_conductance=res.network_conductance,
-            electrodes=np.concatenate([inputs, ground]),
-            inputs=inputs,
-            ground=ground,
-            electrode_voltages=res.electrode_voltages,
-            dt=np.array(args.dt),
-            iterations=res.iterations,
-            params_json=np.array(json.dumps(info)),
-        )
-        summary["file"] = str(args.out)
     print(json.dumps(summary, indent=2))
     return 0
 
 
 def _cmd_bench(args) -> int:
-    from .bench import format_table, run_benchmark
-    from .provenance import provenance
+    from .pipeline.bench import format_table, run_benchmark
+    from .pipeline.provenance import provenance
 
     sizes = tuple(args.sizes)
-    quiet = args.json
     result = run_benchmark(
         sizes=sizes,
         steps=args.steps,
         seed=args.seed,
         processes=args.processes,
-        progress=(lambda _msg: None) if quiet else print,
+        progress=(lambda _msg: None) if args.json else print,
     )
     result["provenance"] = provenance({"sizes": sizes, "steps": args.steps, "seed": args.seed})
     if args.out:
@@ -184,6 +135,8 @@ _OVERRIDES = {
     "normalisation": str,
     "washout": int,
     "horizon": int,
+    "score_window": int,
+    "long_window": int,
     "n_nodes": int,
     "network_seed": int,
     "electrode_seed": int,
@@ -192,40 +145,33 @@ _OVERRIDES = {
 
 
 def _cmd_predict(args) -> int:
-    from dataclasses import replace
-
-    from .experiment import HEADLINE_METRICS, preset, run_experiment
-    from .provenance import provenance
+    from .pipeline.jobs import predict
+    from .task import preset
+    from .task.metrics import summary_keys
 
     config = preset(args.method, args.tau, args.preset).with_seed(args.seed)
     changes = {k: getattr(args, k) for k in _OVERRIDES if getattr(args, k) is not None}
     if args.bias:
         changes["bias"] = True
     config = replace(config, **changes)
-    result = run_experiment(config, progress=not args.quiet)
-    record = {**result.to_json(), "preset": args.preset}
-    info = provenance(config.to_dict(), preset=args.preset)
-    if args.out:
-        record["file"] = str(result.save(args.out, provenance=info))
-    record["provenance"] = info
+    record = {**predict(config, out=args.out, progress=not args.quiet), "preset": args.preset}
     if args.json:
         print(json.dumps(record, indent=2))
     else:
-        m = result.metrics
-        print(f"{args.method} tau={args.tau} seed={args.seed} ({args.preset} preset)")
-        for key in (*HEADLINE_METRICS, "diverged"):
+        m = record["metrics"]
+        print(f"{args.method} {config.series.label} seed={args.seed} ({args.preset} preset)")
+        for key in (*summary_keys(config.score_window, config.long_window), "diverged"):
             if key in m:
                 print(f"  {key:32s} {m[key]}")
-        print(f"  wall_s                           {result.info['wall_s']:.1f}")
+        print(f"  wall_s                           {record['info']['wall_s']:.1f}")
     return 0
 
 
 def _cmd_tune(args) -> int:
-    from .tuning import tune
+    from .pipeline.tuning import tune
 
     summary = tune(
-        args.method,
-        args.tau,
+        _case(args),
         trials=args.trials,
         profile=args.profile,
         storage=args.storage,
@@ -233,6 +179,7 @@ def _cmd_tune(args) -> int:
         space=args.space,
         workers=args.workers,
         seed=args.seed,
+        results=args.results,
         prune=not args.no_prune,
     )
     print(json.dumps(summary, indent=2))
@@ -240,11 +187,13 @@ def _cmd_tune(args) -> int:
 
 
 def _cmd_evaluate(args) -> int:
-    from .protocol import evaluate, table_markdown, table_rows, write_tables
+    from .pipeline.layout import ResultsLayout
+    from .pipeline.protocol import evaluate
+    from .pipeline.tables import table_markdown, table_rows, write_tables
 
+    case = _case(args)
     ev = evaluate(
-        args.method,
-        args.tau,
+        case,
         profile=args.profile,
         source=args.params,
         storage=args.storage,
@@ -255,18 +204,25 @@ def _cmd_evaluate(args) -> int:
         progress=not args.quiet,
         force=args.force,
     )
-    stem = args.results / args.profile / f"table-{args.method}-tau{args.tau}-{args.params}"
+    stem = ResultsLayout(args.results, ev.profile).case_table(case, args.params)
     write_tables([ev], stem, {"profile": args.profile, "params": args.params})
     if args.json:
-        print(json.dumps({k: ev[k] for k in ("origin", "params", "seeds", "summary")}, indent=2))
+        body = {
+            "origin": ev.origin,
+            "params": ev.params,
+            "seeds": ev.seeds,
+            "summary": ev.summary.to_json(),
+        }
+        print(json.dumps(body, indent=2))
     else:
         print(table_markdown(table_rows([ev])))
-        print(f"written: {stem}.md/.csv/.json ({'reused' if ev['reused'] else 'computed'})")
+        print(f"written: {stem}.md/.csv/.json ({'reused' if ev.reused else 'computed'})")
     return 0
 
 
 def _cmd_reproduce(args) -> int:
-    from .protocol import reproduce
+    from .pipeline.layout import ResultsLayout
+    from .pipeline.protocol import reproduce
 
     record = reproduce(
         args.profile,
@@ -277,27 +233,42 @@ def _cmd_reproduce(args) -> int:
         progress=not args.quiet,
     )
     print(Path(record["table"]).read_text())
-    print(
-        f"total wall {record['provenance']['wall_s']:.0f} s; steps in "
-        f"{args.results / args.profile / 'reproduce.json'}"
-    )
+    log = ResultsLayout(args.results, args.profile).reproduce_log
+    print(f"total wall {record['provenance']['wall_s']:.0f} s; steps in {log}")
     return 0
 
 
-def _protocol_args(p: argparse.ArgumentParser) -> None:
+def _protocol_args(p: argparse.ArgumentParser, workers_default: int | None = None) -> None:
     p.add_argument("--profile", default="quick", help="smoke, quick or paper (default quick)")
     p.add_argument(
         "--storage",
         help="Optuna storage URL or journal file (default results/<profile>/optuna.journal)",
     )
-    p.add_argument("--workers", type=_positive_int, help="local processes (default: all CPUs)")
+    p.add_argument(
+        "--workers",
+        type=_positive_int,
+        default=workers_default,
+        help=f"local processes (default: {workers_default or 'all CPUs'})",
+    )
     p.add_argument("--results", type=Path, default=Path("results"), help="results root")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
 
 
+def _case_args(p: argparse.ArgumentParser, required: bool = False) -> None:
+    p.add_argument("--method", choices=["nonvn", "vn"], required=required, default="nonvn")
+    p.add_argument(
+        "--tau",
+        type=_positive_int,
+        default=18,
+        help="Mackey-Glass delay, any integer >= 1 (the paper: 18, 21; default 18)",
+    )
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The ``nwnbook`` argument parser."""
-    parser = argparse.ArgumentParser(prog="nwnbook", description=__doc__)
+    from .model.preconditioners import KINDS
+
+    parser = argparse.ArgumentParser(prog="nwnbook", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
 
     p = sub.add_parser("network", help="generate (or load) a network and print its statistics")
@@ -305,8 +276,6 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--out", type=Path, help="save the network (.npz)")
     p.set_defaults(func=_cmd_network)
-
-    from .preconditioners import KINDS
 
     p = sub.add_parser("simulate", help="drive a network and save the run (.npz)")
     _network_args(p)
@@ -326,11 +295,7 @@ def build_parser() -> argparse.ArgumentParser:
         type=Path,
         help="drive .npy: (steps, inputs) volts, or (steps,) for the same on all",
     )
-    p.add_argument(
-        "--solver",
-        default="auto",
-        choices=["auto", *KINDS],
-    )
+    p.add_argument("--solver", default="auto", choices=["auto", *KINDS])
     p.add_argument(
         "--decay-stops-at-zero",
         action="store_true",
@@ -341,8 +306,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_simulate)
 
     p = sub.add_parser("predict", help="train a readout and predict Mackey-Glass autonomously")
-    p.add_argument("--method", choices=["nonvn", "vn"], default="nonvn")
-    p.add_argument("--tau", type=int, choices=[18, 21], default=18)
+    _case_args(p)
     p.add_argument(
         "--seed",
         type=_nonneg_int,
@@ -365,31 +329,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_predict)
 
     p = sub.add_parser("tune", help="run or continue an Optuna study (resumable, parallel)")
-    p.add_argument("--method", choices=["nonvn", "vn"], required=True)
-    p.add_argument("--tau", type=int, choices=[18, 21], default=18)
+    _case_args(p, required=True)
     p.add_argument("--trials", type=_positive_int, help="finished trials wanted (profile's)")
-    p.add_argument("--profile", default="quick", help="smoke, quick or paper (default quick)")
     p.add_argument("--space", help="search space: paper, wide or smoke (profile's default)")
-    p.add_argument(
-        "--storage",
-        help="Optuna storage URL or journal file (default results/<profile>/optuna.journal)",
-    )
     p.add_argument("--study", help="study name (default <method>-tau<tau>-<space>-<profile>)")
-    p.add_argument("--workers", type=_positive_int, default=1, help="local worker processes")
     p.add_argument("--seed", type=_nonneg_int, default=0, help="sampler seed")
     p.add_argument("--no-prune", action="store_true", help="never prune a trial early")
-    p.add_argument(
-        "--resume",
-        action="store_true",
-        help="continue an existing study (rerunning the same command does too)",
-    )
+    _protocol_args(p, workers_default=1)
     p.set_defaults(func=_cmd_tune)
 
     p = sub.add_parser(
         "evaluate", help="Table 1 for one case on fresh evaluation realisations (T = 500)"
     )
-    p.add_argument("--method", choices=["nonvn", "vn"], required=True)
-    p.add_argument("--tau", type=int, choices=[18, 21], default=18)
+    _case_args(p, required=True)
     p.add_argument(
         "--params",
         choices=["best", "default", "paper"],
@@ -440,7 +392,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         with threadpool_limits(limits=limit):
             return args.func(args)
-    except ValueError as exc:  # bad input: one clear line, no traceback
+    except NwnbookError as exc:  # bad input: one clear line, no traceback
         print(f"nwnbook {args.command}: error: {exc}", file=sys.stderr)
         return 2
 

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from nwnbook.network import NanowireNetwork, paper_network
+from nwnbook.model.network import NanowireNetwork, paper_network
 
 PAPER_ADJACENCY = (
     Path(__file__).resolve().parents[1].parent / "shared" / "data" / ("xu2025_500nw_9905jns.npy")

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from nwnbook.book import STYLE, chapter_setup
+from nwnbook.report.style import STYLE, chapter_setup
 
 
 def test_the_profile_and_results_root_come_from_the_environment(monkeypatch, tmp_path):

@@ -5,16 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from nwnbook import preconditioners
-from nwnbook.circuit import (
-    check_electrodes,
-    choose_electrodes,
-    kcl_residual,
-    pcg_solve,
-    reduced_laplacian,
-    solve_mna_dense,
-)
-from nwnbook.junction import conductance
+from nwnbook.model import preconditioners
+from nwnbook.model.electrodes import check_electrodes, choose_electrodes
+from nwnbook.model.laplacian import kcl_residual, reduced_laplacian, wiring
+from nwnbook.model.mna import solve_mna_dense
+from nwnbook.model.pcg import pcg_solve
+from nwnbook.model.junction import conductance
 
 
 def _setup(net, seed=0):
@@ -28,15 +24,14 @@ def _setup(net, seed=0):
 
 def _pcg(net, inputs, ground, g, volts, free, mode, precond_g=None):
     n = net.n_nodes
-    pos = -np.ones(n, dtype=np.int64)
-    pos[free] = np.arange(free.size)
-    ea, eb = net.edges[:, 0].copy(), net.edges[:, 1].copy()
+    w = wiring(net.edges, n, inputs, ground)
+    np.testing.assert_array_equal(w.free, free)
     v = np.zeros(n)
     v[inputs] = volts
     pc = preconditioners.build(mode, g if precond_g is None else precond_g, net.edges, n, free)
-    assert preconditioners.prepare(pc, g, pos[ea], pos[eb]) == 0
+    assert preconditioners.prepare(pc, g, w.fa, w.fb) == 0
     work = np.zeros((6, free.size))
-    its = pcg_solve(v, g, ea, eb, pos[ea], pos[eb], free, pc, 1e-13, 5000, work)
+    its = pcg_solve(v, g, w, pc, 1e-13, 5000, work)
     return v, its
 
 

@@ -6,7 +6,7 @@ import json
 
 import numpy as np
 
-from nwnbook.circuit import kcl_residual
+from nwnbook.model.laplacian import kcl_residual
 from nwnbook.cli import main
 
 

@@ -7,8 +7,8 @@ import json
 import numpy as np
 import pytest
 
-from nwnbook.evaluate import EVALUATION_SEEDS, EXPLORATION_SEEDS, run_many, summarise, write_table
-from nwnbook.experiment import ExperimentConfig
+from nwnbook.pipeline.runs import EVALUATION_SEEDS, EXPLORATION_SEEDS, run_many, summarise, write_table
+from nwnbook.task.experiment import ExperimentConfig
 
 
 def test_exploration_and_evaluation_seeds_never_overlap():

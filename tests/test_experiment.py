@@ -7,9 +7,9 @@ import json
 import numpy as np
 import pytest
 
-import nwnbook.experiment as experiment
-from nwnbook.experiment import NRMSE_DIVERGED, ExperimentConfig, preset, run_experiment
-from nwnbook.metrics import JS_MAX
+import nwnbook.task.experiment as experiment
+from nwnbook.task.experiment import NRMSE_DIVERGED, ExperimentConfig, preset, run_experiment
+from nwnbook.task.metrics import JS_MAX
 
 SMALL = {"n_nodes": 60, "n_inputs": 5, "t_train": 300, "washout": 50, "horizon": 500}
 
@@ -74,8 +74,8 @@ def test_a_diverging_run_is_flagged_and_scored_worst():
 
 
 def test_a_divergence_after_step_100_keeps_the_t100_score():
-    from nwnbook.experiment import _metrics
-    from nwnbook.mackey_glass import mackey_glass
+    from nwnbook.task.experiment import _metrics
+    from nwnbook.task.mackey_glass import mackey_glass
 
     y = mackey_glass(1200).raw
     cfg = ExperimentConfig("nonvn", 18, **SMALL)

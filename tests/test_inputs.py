@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from nwnbook.inputs import InputScheme, Normaliser, make_input_map
+from nwnbook.task.inputs import InputScheme, Normaliser, make_input_map
 
 
 def test_uniform_scheme_puts_the_same_voltage_on_every_input():

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from nwnbook.junction import JunctionParams, conductance, state_rate, update_state
+from nwnbook.model.junction import JunctionParams, conductance, state_rate, update_state
 
 P = JunctionParams()
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from nwnbook.mackey_glass import MackeyGlass, lyapunov_exponent, mackey_glass
+from nwnbook.task.mackey_glass import MackeyGlass, lyapunov_exponent, mackey_glass
 
 
 @pytest.mark.parametrize("tau", [18, 21])

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from nwnbook.metrics import (
+from nwnbook.task.metrics import (
     JS_MAX,
     accuracy,
     delay_embed,
@@ -81,7 +81,7 @@ def test_mismatched_windows_are_refused():
 
 
 def test_decay_time_of_an_exponential_is_its_log_time():
-    from nwnbook.metrics import decay_time
+    from nwnbook.task.metrics import decay_time
 
     dt, tau_s = 0.01, 0.2
     x = np.concatenate([[1.0] * 5, np.exp(-np.arange(1, 400) * dt / tau_s)])
@@ -93,7 +93,7 @@ def test_decay_time_of_an_exponential_is_its_log_time():
     [({"fraction": 1.0}, "fraction"), ({"start": 99}, "start"), ({"dt": 0.0}, "dt")],
 )
 def test_decay_time_refuses_bad_arguments(kwargs, message):
-    from nwnbook.metrics import decay_time
+    from nwnbook.task.metrics import decay_time
 
     args = {"x": np.linspace(1, 0, 100), "dt": 0.1, "start": 0, **kwargs}
     with pytest.raises(ValueError, match=message):

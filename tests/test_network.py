@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from nwnbook.network import (
+from nwnbook.model.network import (
     PAPER_DEGREE_SD,
     PAPER_EDGES,
     NanowireNetwork,

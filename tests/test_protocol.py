@@ -8,9 +8,9 @@ import optuna
 import pytest
 
 from nwnbook.cli import main
-from nwnbook.evaluate import EVALUATION_SEEDS
-from nwnbook.profiles import get_profile
-from nwnbook.protocol import (
+from nwnbook.pipeline.runs import EVALUATION_SEEDS
+from nwnbook.pipeline.profiles import get_profile
+from nwnbook.pipeline.protocol import (
     CASES,
     PAPER_TABLE1,
     evaluate,
@@ -20,7 +20,7 @@ from nwnbook.protocol import (
     table_markdown,
     table_rows,
 )
-from nwnbook.tuning import SPACES, start_params
+from nwnbook.pipeline.tuning import SPACES, start_params
 
 optuna.logging.set_verbosity(optuna.logging.WARNING)
 
@@ -152,7 +152,7 @@ def test_cli_reproduce_writes_the_tables_and_refuses_an_unknown_profile(tmp_path
 
 
 def test_the_median_run_is_the_middle_record_with_its_trajectories(smoke_results):
-    from nwnbook.protocol import median_run
+    from nwnbook.pipeline.protocol import median_run
 
     ev = load_evaluation("vn", 21, "smoke", "best", results=smoke_results)
     rec, run = median_run(ev, "accuracy_100", results=smoke_results)

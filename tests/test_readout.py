@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from nwnbook.readout import fit_ridge, select_readout_nodes, vn_features
+from nwnbook.task.readout import fit_ridge, select_readout_nodes, vn_features
 
 
 def _synthetic(n=400, d=12, seed=0):

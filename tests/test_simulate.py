@@ -5,10 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from nwnbook import preconditioners
-from nwnbook.circuit import choose_electrodes, kcl_residual, solve_mna_dense
-from nwnbook.junction import JunctionParams, conductance, update_state
-from nwnbook.simulate import Record, Simulator, SolverOptions, default_drive, simulate
+from nwnbook.model import preconditioners
+from nwnbook.model.electrodes import choose_electrodes
+from nwnbook.model.laplacian import kcl_residual
+from nwnbook.model.mna import solve_mna_dense
+from nwnbook.model.junction import JunctionParams, conductance, update_state
+from nwnbook.model.simulate import Record, Simulator, SolverOptions, default_drive, simulate
 
 DT = 0.05
 

@@ -6,8 +6,8 @@ import optuna
 import pytest
 from optuna.trial import TrialState
 
-from nwnbook.profiles import get_profile
-from nwnbook.tuning import SPACES, Dimension, make_storage, tune
+from nwnbook.pipeline.profiles import get_profile
+from nwnbook.pipeline.tuning import SPACES, Dimension, make_storage, tune
 
 optuna.logging.set_verbosity(optuna.logging.WARNING)
 
@@ -189,7 +189,7 @@ class _PruningTrial:
 
 
 def test_a_pruned_trial_stops_after_its_first_realisation_and_keeps_its_result():
-    from nwnbook.tuning import objective
+    from nwnbook.pipeline.tuning import objective
 
     trial = _PruningTrial()
     with pytest.raises(optuna.TrialPruned):
@@ -199,7 +199,7 @@ def test_a_pruned_trial_stops_after_its_first_realisation_and_keeps_its_result()
 
 
 def test_pruned_trials_count_towards_the_budget(tmp_path, monkeypatch):
-    import nwnbook.tuning as tuning
+    import nwnbook.pipeline.tuning as tuning
 
     monkeypatch.setattr(tuning, "PRUNE_STARTUP", 1)
     store = str(tmp_path / "s.journal")

@@ -1,4 +1,4 @@
-"""Preconditioners for the conjugate-gradient Kirchhoff solve of :mod:`nwnbook.circuit`.
+"""Preconditioners for the conjugate-gradient Kirchhoff solve of :mod:`nwnbook.model.pcg`.
 
 Consecutive steps of the time loop change few conductances much: at a typical
 operating point ~30 of ~9,900 junctions change by more than 1e-9 (relative) per step
@@ -32,13 +32,29 @@ time loop when it pays (:class:`nwnbook.simulate.SolverOptions`):
 ``jacobi``
     The diagonal of ``L_ff`` (for networks too large for a dense factor).
 
-Every kind is a state tuple made by :func:`build`, used through two compiled entry
-points that pick the kind's kernels from the tuple's layout at compile time:
-``prepare(state, g, fa, fb) -> status`` (once per solve step; nonzero asks for a
-refresh) and ``apply(state, diag, r, z)`` (``z = M^-1 r``).
+Every kind has its own state record (a NamedTuple class: :class:`CholState`,
+:class:`Chol32State`, :class:`LowRankState`, :class:`DenseState`,
+:class:`Dense32State`, :class:`JacobiState`), made by :func:`build` and used through
+two compiled entry points that pick the kind's kernels from the record's class at
+compile time: ``prepare(state, g, fa, fb) -> status`` (once per solve step; nonzero
+asks for a refresh) and ``apply(state, diag, r, z)`` (``z = M^-1 r``).
+
+Examples
+--------
+>>> import numpy as np
+>>> edges = np.array([[0, 1], [1, 2], [0, 2]])
+>>> state = build("chol", np.ones(3), edges, 3, free=np.array([1]))
+>>> type(state).kind
+'chol'
+>>> z = np.zeros(1)
+>>> apply(state, np.ones(1), np.array([2.0]), z)   # L_ff = [[2]]
+>>> z
+array([1.])
 """
 
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import llvmlite.binding as llvm
 import numba
@@ -47,9 +63,21 @@ import scipy.linalg
 from numba import types
 from numba.extending import get_cython_function_address, overload
 
-from .circuit import reduced_laplacian
+from ..errors import NwnbookError
+from .laplacian import reduced_laplacian
 
-__all__ = ["KINDS", "apply", "build", "prepare"]
+__all__ = [
+    "KINDS",
+    "Chol32State",
+    "CholState",
+    "Dense32State",
+    "DenseState",
+    "JacobiState",
+    "LowRankState",
+    "apply",
+    "build",
+    "prepare",
+]
 
 # BLAS/LAPACK from SciPy, bound by symbol name so that the compiled kernels stay
 # cacheable (the addresses are registered afresh in every process).
@@ -68,7 +96,84 @@ _strsv = types.ExternalFunction("nwnbook_strsv", types.void(*[_VP] * 8))
 _dgetrf = types.ExternalFunction("nwnbook_dgetrf", types.void(*[_VP] * 6))
 _dgetrs = types.ExternalFunction("nwnbook_dgetrs", types.void(*[_VP] * 9))
 
-KINDS = ("chol", "chol32", "lowrank", "dense", "dense32", "jacobi")
+
+class CholState(NamedTuple):
+    """``chol``: the Cholesky factor ``U`` of ``A0 = U^T U`` (float64)."""
+
+    factor: np.ndarray
+    """(n_f, n_f) C-contiguous view whose memory is ``U`` in Fortran order (as trsv reads)."""
+    blas_args: np.ndarray
+    """int32 scalars for BLAS: n, 1, 'U', 'T', 'N'."""
+    kind = "chol"
+
+
+class Chol32State(NamedTuple):
+    """``chol32``: the same factor in float32, with a float32 work vector."""
+
+    factor: np.ndarray
+    blas_args: np.ndarray
+    work32: np.ndarray
+    kind = "chol32"
+
+
+class DenseState(NamedTuple):
+    """``dense``: the explicit inverse ``P = A0^-1`` (float64)."""
+
+    inverse: np.ndarray
+    kind = "dense"
+
+
+class Dense32State(NamedTuple):
+    """``dense32``: the inverse in float32, with a float32 work vector."""
+
+    inverse: np.ndarray
+    work32: np.ndarray
+    kind = "dense32"
+
+
+class JacobiState(NamedTuple):
+    """``jacobi``: nothing to store (the diagonal of ``L_ff`` comes with every solve)."""
+
+    n_free: int
+    kind = "jacobi"
+
+
+class LowRankState(NamedTuple):
+    """``lowrank``: ``P = A0^-1`` plus the Woodbury correction of the junctions that moved."""
+
+    inverse: np.ndarray
+    """(n_f, n_f) ``P``."""
+    g0: np.ndarray
+    """(E,) conductances of ``A0`` (S)."""
+    slot: np.ndarray
+    """(E,) slot of each junction in the correction, -1 if none."""
+    members: np.ndarray
+    """(m,) junction of each slot."""
+    end_a: np.ndarray
+    """(m,) free position of its first end (-1: electrode)."""
+    end_b: np.ndarray
+    """(m,) ... of its second end."""
+    gram: np.ndarray
+    """(m, m) ``U^T P U``."""
+    lu: np.ndarray
+    """(m, m) LU factors of ``I + D U^T P U``."""
+    pivots: np.ndarray
+    """(m,) int32 pivots of ``lu``."""
+    delta: np.ndarray
+    """(m,) ``D = g - g0`` of the slots."""
+    small: np.ndarray
+    """(m,) right-hand side / solution of the small system."""
+    meta: np.ndarray
+    """int64 [slots in use, capacity]."""
+    tol: np.ndarray
+    """[relative change that enters a junction]."""
+    lapack_args: np.ndarray
+    """int32 LAPACK scalars: info, 1, lda, 'T'."""
+    kind = "lowrank"
+
+
+_STATES = (CholState, Chol32State, LowRankState, DenseState, Dense32State, JacobiState)
+KINDS = tuple(cls.kind for cls in _STATES)
 """Names of the preconditioners."""
 
 
@@ -102,8 +207,8 @@ def build(
     free: np.ndarray,
     lowrank_max: int = 64,
     lowrank_tol: float = 1e-9,
-) -> tuple:
-    """The state tuple of preconditioner ``kind`` at conductances ``g`` (E,).
+) -> NamedTuple:
+    """The state record of preconditioner ``kind`` at conductances ``g`` (E,).
 
     Parameters
     ----------
@@ -119,8 +224,10 @@ def build(
         ``lowrank``: relative conductance change that puts a junction in the correction.
     """
     n_f = free.size
+    if kind not in KINDS:
+        raise NwnbookError(f"preconditioner must be one of {', '.join(KINDS)}; got {kind!r}")
     if kind == "jacobi":
-        return (np.zeros(1),)
+        return JacobiState(n_free=int(n_f))
     lff = reduced_laplacian(g, edges, n_nodes, free)
     if kind in ("chol", "chol32"):
         potrf = scipy.linalg.lapack.dpotrf if kind == "chol" else scipy.linalg.lapack.spotrf
@@ -131,34 +238,30 @@ def build(
         # c.T is C-contiguous and its memory is U in Fortran order, as trsv reads it.
         args = np.array([n_f, 1, ord("U"), ord("T"), ord("N")], dtype=np.int32)
         if kind == "chol":
-            return (c.T, args)
-        return (c.T, args, np.zeros(n_f, dtype=np.float32))
+            return CholState(c.T, args)
+        return Chol32State(c.T, args, np.zeros(n_f, dtype=np.float32))
     inv = _inverse(lff)
     if kind == "dense":
-        return (inv,)
+        return DenseState(inv)
     if kind == "dense32":
-        return (inv.astype(np.float32), np.zeros(n_f, dtype=np.float32))
-    if kind == "lowrank":
-        m = int(lowrank_max)
-        pos = -np.ones(n_nodes, dtype=np.int64)
-        pos[free] = np.arange(n_f)
-        return (
-            inv,
-            g.copy(),
-            -np.ones(g.size, dtype=np.int64),  # slot of each junction in the correction
-            np.zeros(m, dtype=np.int64),  # junction of each slot
-            np.zeros(m, dtype=np.int64),  # free position of its first end (-1: electrode)
-            np.zeros(m, dtype=np.int64),  # ... of its second end
-            np.zeros((m, m)),  # U^T P U
-            np.zeros((m, m)),  # LU factors of I + D U^T P U
-            np.zeros(m, dtype=np.int32),  # pivots
-            np.zeros(m),  # D
-            np.zeros(m),  # right-hand side / solution of the small system
-            np.array([0, m], dtype=np.int64),  # slots in use, capacity
-            np.array([lowrank_tol]),
-            np.array([0, 1, m, ord("T")], dtype=np.int32),  # LAPACK scalars: info, 1, lda, 'T'
-        )
-    raise ValueError(f"preconditioner must be one of {', '.join(KINDS)}; got {kind!r}")
+        return Dense32State(inv.astype(np.float32), np.zeros(n_f, dtype=np.float32))
+    m = int(lowrank_max)
+    return LowRankState(
+        inverse=inv,
+        g0=g.copy(),
+        slot=-np.ones(g.size, dtype=np.int64),
+        members=np.zeros(m, dtype=np.int64),
+        end_a=np.zeros(m, dtype=np.int64),
+        end_b=np.zeros(m, dtype=np.int64),
+        gram=np.zeros((m, m)),
+        lu=np.zeros((m, m)),
+        pivots=np.zeros(m, dtype=np.int32),
+        delta=np.zeros(m),
+        small=np.zeros(m),
+        meta=np.array([0, m], dtype=np.int64),
+        tol=np.array([lowrank_tol]),
+        lapack_args=np.array([0, 1, m, ord("T")], dtype=np.int32),
+    )
 
 
 @numba.njit(cache=True)
@@ -168,15 +271,15 @@ def _prepare_none(state, g, fa, fb):  # pragma: no cover - compiled
 
 @numba.njit(cache=True)
 def _apply_dense(state, diag, r, z):  # pragma: no cover - compiled
-    z[:] = np.dot(state[0], r)
+    z[:] = np.dot(state.inverse, r)
 
 
 @numba.njit(cache=True)
 def _apply_dense32(state, diag, r, z):  # pragma: no cover - compiled
-    r32 = state[1]
+    r32 = state.work32
     for i in range(r.size):
         r32[i] = r[i]
-    z[:] = np.dot(state[0], r32)
+    z[:] = np.dot(state.inverse, r32)
 
 
 @numba.njit(cache=True, inline="always")
@@ -199,17 +302,16 @@ def _factor_solve(u, arg, x):  # pragma: no cover - compiled
 
 @numba.njit(cache=True)
 def _apply_chol(state, diag, r, z):  # pragma: no cover - compiled
-    u, arg = state
     z[:] = r
-    _factor_solve(u, arg, z)
+    _factor_solve(state.factor, state.blas_args, z)
 
 
 @numba.njit(cache=True)
 def _apply_chol32(state, diag, r, z):  # pragma: no cover - compiled
-    u, arg, w = state
+    w = state.work32
     for i in range(r.size):
         w[i] = r[i]
-    _factor_solve(u, arg, w)
+    _factor_solve(state.factor, state.blas_args, w)
     for i in range(r.size):
         z[i] = w[i]
 
@@ -237,7 +339,9 @@ def _upu(p, a, b, c, e):  # pragma: no cover - compiled
 
 @numba.njit(cache=True)
 def _prepare_lowrank(state, g, fa, fb):  # pragma: no cover - compiled
-    p, g0, slot, members, ua, ub, gram, lu, piv, d, _t, meta, tol, iarg = state
+    p, g0, slot, members = state.inverse, state.g0, state.slot, state.members
+    ua, ub, gram, lu, piv = state.end_a, state.end_b, state.gram, state.lu, state.pivots
+    d, meta, tol, iarg = state.delta, state.meta, state.tol, state.lapack_args
     m, cap = meta[0], meta[1]
     tau = tol[0]
     for k in range(g.size):
@@ -266,7 +370,8 @@ def _prepare_lowrank(state, g, fa, fb):  # pragma: no cover - compiled
 
 @numba.njit(cache=True)
 def _apply_lowrank(state, diag, r, z):  # pragma: no cover - compiled
-    p, _g0, _slot, _members, ua, ub, _gram, lu, piv, d, t, meta, _tol, iarg = state
+    p, ua, ub, lu, piv = state.inverse, state.end_a, state.end_b, state.lu, state.pivots
+    d, t, meta, iarg = state.delta, state.small, state.meta, state.lapack_args
     z[:] = np.dot(p, r)
     m = meta[0]
     if m == 0:
@@ -302,25 +407,22 @@ def _apply_lowrank(state, diag, r, z):  # pragma: no cover - compiled
 
 
 _APPLY = {
-    "chol": _apply_chol,
-    "chol32": _apply_chol32,
-    "lowrank": _apply_lowrank,
-    "dense": _apply_dense,
-    "dense32": _apply_dense32,
-    "jacobi": _apply_jacobi,
+    CholState: _apply_chol,
+    Chol32State: _apply_chol32,
+    LowRankState: _apply_lowrank,
+    DenseState: _apply_dense,
+    Dense32State: _apply_dense32,
+    JacobiState: _apply_jacobi,
 }
+_PREPARE = {LowRankState: _prepare_lowrank}
 
 
-def _kind(state) -> str:
-    """The preconditioner kind of a state tuple *type* (at compile time), by its layout."""
-    t = state.types
-    if len(t) == 14:
-        return "lowrank"
-    if len(t) == 3:
-        return "chol32"
-    if len(t) == 2:
-        return "chol" if t[1].dtype == types.int32 else "dense32"
-    return "jacobi" if t[0].ndim == 1 else "dense"
+def _state_class(state) -> type:
+    """The state record class of a numba NamedTuple type (at compile time)."""
+    cls = getattr(state, "instance_class", None)
+    if cls not in _APPLY:
+        raise TypeError(f"not a preconditioner state: {state}")
+    return cls
 
 
 def _apply_stub(state, diag, r, z):  # pragma: no cover - resolved at compile time
@@ -333,7 +435,7 @@ def _prepare_stub(state, g, fa, fb):  # pragma: no cover - resolved at compile t
 
 @overload(_apply_stub)
 def _overload_apply(state, diag, r, z):  # pragma: no cover - compiled
-    kernel = _APPLY[_kind(state)]
+    kernel = _APPLY[_state_class(state)]
 
     def impl(state, diag, r, z):
         kernel(state, diag, r, z)
@@ -343,7 +445,7 @@ def _overload_apply(state, diag, r, z):  # pragma: no cover - compiled
 
 @overload(_prepare_stub)
 def _overload_prepare(state, g, fa, fb):  # pragma: no cover - compiled
-    kernel = _prepare_lowrank if _kind(state) == "lowrank" else _prepare_none
+    kernel = _PREPARE.get(_state_class(state), _prepare_none)
 
     def impl(state, g, fa, fb):
         return kernel(state, g, fa, fb)
@@ -355,8 +457,9 @@ def _overload_prepare(state, g, fa, fb):  # pragma: no cover - compiled
 def apply(state, diag, r, z):  # pragma: no cover - compiled
     """``z = M^-1 r`` for any preconditioner state made by :func:`build`.
 
-    The kind is chosen at compile time from the state's layout, so compiled callers
-    take no function arguments (numba's cache cannot store those across processes).
+    The kernel is chosen at compile time from the state's record class, so compiled
+    callers take no function arguments (numba's cache cannot store those across
+    processes).
     """
     _apply_stub(state, diag, r, z)
 

@@ -1,7 +1,7 @@
 """The paper's metrics and the floors every result is compared with.
 
-- NRMSE (paper Eq. 5): RMSE divided by the range ``max(y) - min(y)`` of the *true*
-  signal over the evaluated window; accuracy = 1 - NRMSE.
+- NRMSE (paper Eq. 5, :eq:`eq-nrmse`): RMSE divided by the range ``max(y) - min(y)``
+  of the *true* signal over the evaluated window; accuracy = 1 - NRMSE.
 - Normalised power spectral density with a pinned estimator (the paper does not state
   one, and it dominates the JS value): Welch, Hann window, ``nperseg = min(256, n)``,
   50 % overlap, constant detrend, density scaling; divided by its sum.
@@ -13,6 +13,20 @@
 - Floors on the same window: predicting the training mean, holding the last true value.
 - Memory decay time: how long a recorded quantity (e.g. the network conductance)
   takes to cover a fraction of its fall once the drive is removed (paper Fig. 2).
+
+Metrics over a window of ``T`` steps are stored under :func:`metric_key` names
+(``accuracy_100`` for T = 100); the windows themselves are parameters of the
+experiment (:class:`nwnbook.task.experiment.ExperimentConfig`), the paper's 100 and 500
+by default.
+
+Examples
+--------
+>>> import numpy as np
+>>> y = np.sin(np.linspace(0, 6, 100))
+>>> round(accuracy(y, y + 0.1), 3)   # RMSE 0.1 over a range of ~2
+0.95
+>>> metric_key("accuracy", 100)
+'accuracy_100'
 """
 
 from __future__ import annotations
@@ -23,15 +37,20 @@ import numpy as np
 from scipy import signal
 from scipy.spatial.distance import jensenshannon
 
+from ..errors import NwnbookError
+
 __all__ = [
     "JS_MAX",
+    "WINDOW_METRICS",
     "accuracy",
     "decay_time",
     "delay_embed",
     "floors",
     "js_distance",
+    "metric_key",
     "normalised_psd",
     "nrmse",
+    "summary_keys",
     "valid_prediction_time",
 ]
 
@@ -40,16 +59,47 @@ JS_MAX = math.sqrt(math.log(2.0))
 
 PSD_NPERSEG = 256
 
+WINDOW_METRICS = (
+    "accuracy",
+    "nrmse",
+    "floor_mean_accuracy",
+    "floor_last_value_accuracy",
+    "diverged",
+)
+"""Metrics computed over every window (plus ``js`` and ``js_calibration`` over the long one)."""
+
+
+def metric_key(name: str, window: int | None = None) -> str:
+    """The name a metric is stored under: ``name`` or ``name_<window>``."""
+    return name if window is None else f"{name}_{window}"
+
+
+def summary_keys(score_window: int, long_window: int) -> tuple[str, ...]:
+    """The metrics every summary and table reports, in order, for the two windows."""
+    return (
+        metric_key("accuracy", score_window),
+        metric_key("nrmse", score_window),
+        "train_accuracy",
+        "train_nrmse",
+        metric_key("nrmse", long_window),
+        metric_key("js", long_window),
+        metric_key("js_calibration", long_window),
+        metric_key("floor_mean_accuracy", score_window),
+        metric_key("floor_last_value_accuracy", score_window),
+        "valid_steps",
+        "valid_lyapunov_times",
+    )
+
 
 def _pair(y_true: np.ndarray, y_pred: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     t = np.asarray(y_true, dtype=np.float64).ravel()
     p = np.asarray(y_pred, dtype=np.float64).ravel()
     if t.shape != p.shape or t.size < 2:
-        raise ValueError(
+        raise NwnbookError(
             f"y_true and y_pred must have the same length >= 2, got {t.size}, {p.size}"
         )
     if not (np.all(np.isfinite(t)) and np.all(np.isfinite(p))):
-        raise ValueError("y_true and y_pred must be finite")
+        raise NwnbookError("y_true and y_pred must be finite")
     return t, p
 
 
@@ -64,7 +114,7 @@ def nrmse(y_true: np.ndarray, y_pred: np.ndarray) -> float:
     t, p = _pair(y_true, y_pred)
     span = float(t.max() - t.min())
     if span <= 0:
-        raise ValueError("y_true is constant over the window: NRMSE is undefined")
+        raise NwnbookError("y_true is constant over the window: NRMSE is undefined")
     return float(np.sqrt(np.mean((p - t) ** 2)) / span)
 
 
@@ -80,7 +130,7 @@ def normalised_psd(y: np.ndarray, nperseg: int = PSD_NPERSEG) -> tuple[np.ndarra
     """
     y = np.asarray(y, dtype=np.float64).ravel()
     if y.size < 8 or not np.all(np.isfinite(y)):
-        raise ValueError("y must be finite with at least 8 samples")
+        raise NwnbookError("y must be finite with at least 8 samples")
     f, p = signal.welch(
         y,
         fs=1.0,
@@ -108,7 +158,7 @@ def valid_prediction_time(y_true: np.ndarray, y_pred: np.ndarray, threshold: flo
     """Steps before ``|y_pred - y_true| / range(y_true)`` first exceeds ``threshold``."""
     t, p = _pair(y_true, y_pred)
     if not (0 < threshold < 10):
-        raise ValueError(f"threshold must lie in (0, 10), got {threshold!r}")
+        raise NwnbookError(f"threshold must lie in (0, 10), got {threshold!r}")
     err = np.abs(p - t) / float(t.max() - t.min())
     above = np.flatnonzero(err > threshold)
     return int(above[0]) if above.size else int(t.size)
@@ -118,7 +168,7 @@ def delay_embed(y: np.ndarray, lag: int = 17, dim: int = 2) -> np.ndarray:
     """Delay coordinates ``(y[n], y[n - lag], ...)``, shape (n - lag (dim - 1), dim)."""
     y = np.asarray(y, dtype=np.float64).ravel()
     if lag < 1 or dim < 2 or y.size <= lag * (dim - 1):
-        raise ValueError(f"need lag >= 1, dim >= 2 and more than {lag * (dim - 1)} samples")
+        raise NwnbookError(f"need lag >= 1, dim >= 2 and more than {lag * (dim - 1)} samples")
     n = y.size - lag * (dim - 1)
     return np.column_stack([y[lag * (dim - 1 - k) : lag * (dim - 1 - k) + n] for k in range(dim)])
 
@@ -151,15 +201,15 @@ def decay_time(x: np.ndarray, dt: float, start: int, fraction: float = 0.9) -> f
     """
     x = np.asarray(x, dtype=np.float64)
     if x.ndim != 1 or not np.all(np.isfinite(x)):
-        raise ValueError("x must be a finite 1-D array")
+        raise NwnbookError("x must be a finite 1-D array")
     if not (0 <= start < x.size - 1):
-        raise ValueError(f"start must lie in [0, {x.size - 2}], got {start}")
+        raise NwnbookError(f"start must lie in [0, {x.size - 2}], got {start}")
     if not (0 < fraction < 1):
-        raise ValueError(f"fraction must lie in (0, 1), got {fraction}")
+        raise NwnbookError(f"fraction must lie in (0, 1), got {fraction}")
     if not (math.isfinite(dt) and dt > 0):
-        raise ValueError(f"dt must be a finite number > 0 (s), got {dt}")
+        raise NwnbookError(f"dt must be a finite number > 0 (s), got {dt}")
     drop = x[start] - x[-1]
     if not drop > 0:
-        raise ValueError("x does not fall after start (x[start] <= x[-1])")
+        raise NwnbookError("x does not fall after start (x[start] <= x[-1])")
     k = int(np.argmax(x[start:] - x[-1] <= (1.0 - fraction) * drop))
     return k * dt

@@ -9,7 +9,13 @@ paper      50      3 (0-2)         paper size              the paper's protocol
 =========  ======  ==============  ======================  =========================
 
 Tuning seeds (0-99) never overlap the exploration (100-199) or evaluation (1000+)
-seeds of :mod:`nwnbook.evaluate`.
+seeds of :mod:`nwnbook.pipeline.runs`.
+
+Examples
+--------
+>>> cfg = get_profile("smoke").configure(Case("vn", 18), {"alpha": 0.7})
+>>> cfg.n_nodes, cfg.alpha, cfg.n_readout
+(40, 0.7, 35)
 """
 
 from __future__ import annotations
@@ -17,10 +23,10 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import TYPE_CHECKING
 
-if TYPE_CHECKING:
-    from .experiment import ExperimentConfig
+from ..errors import NwnbookError
+from ..model.electrodes import n_free
+from ..task import Case, ExperimentConfig, preset
 
 __all__ = [
     "PROFILES",
@@ -50,7 +56,7 @@ class Profile:
     n_nodes, n_inputs : int
         Network size (the paper: 500, 25).
     space : str
-        Default search space (:data:`nwnbook.tuning.SPACES`).
+        Default search space (:data:`nwnbook.pipeline.tuning.SPACES`).
     max_t_train : int or None
         Cap on the training length (smoke runs only).
     """
@@ -71,27 +77,24 @@ class Profile:
 
     def configure(
         self,
-        method: str,
-        tau: int,
+        case: Case,
         params: dict | None = None,
         horizon: int = 500,
         base: str = "default",
     ) -> ExperimentConfig:
-        """The run configuration of (method, tau) in this profile.
+        """The run configuration of ``case`` in this profile.
 
-        The ``base`` preset (:func:`nwnbook.experiment.preset`) is resized to the
-        profile's network (and, for smoke, its training cap), then ``params`` (searched
+        The ``base`` preset (:func:`nwnbook.task.preset`) is resized to the profile's
+        network (and, for smoke, its training cap), then ``params`` (searched
         hyperparameters) override it. Tuning and evaluation both build their runs here,
         so they cannot drift apart.
         """
-        from .experiment import preset
-
-        cfg = preset(method, tau, base)
+        cfg = preset(case.method, case.series, base)
         changes: dict = {
             "n_nodes": self.n_nodes,
             "n_inputs": self.n_inputs,
             "horizon": horizon,
-            "n_readout": min(cfg.n_readout, self.n_nodes - self.n_inputs - 1),
+            "n_readout": min(cfg.n_readout, n_free(self.n_nodes, self.n_inputs, cfg.n_ground)),
         }
         if self.max_t_train is not None:
             changes["t_train"] = min(cfg.t_train, self.max_t_train)
@@ -128,7 +131,7 @@ PROFILES = {
 def get_profile(name: str) -> Profile:
     """The profile called ``name``; a clear error for an unknown one."""
     if name not in PROFILES:
-        raise ValueError(f"profile must be one of {', '.join(PROFILES)}; got {name!r}")
+        raise NwnbookError(f"profile must be one of {', '.join(PROFILES)}; got {name!r}")
     return PROFILES[name]
 
 

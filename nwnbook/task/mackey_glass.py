@@ -1,24 +1,44 @@
 """The discrete Mackey–Glass series (paper Eq. 2) and its largest Lyapunov exponent.
 
-.. math::
-
-    y[n+1] = y[n] - \\gamma\\,y[n] + \\beta\\,\\frac{y[n-\\tau]}{1 + y[n-\\tau]^{p}}
-
-with ``beta = 0.2``, ``gamma = 0.1``, ``p = 10``: the unit-step Euler discretisation of
+Paper Eq. 2 (:eq:`eq-mackey-glass` in the book's model page) with ``beta = 0.2``,
+``gamma = 0.1``, ``p = 10``: the unit-step Euler discretisation of
 the Mackey–Glass delay differential equation [Mackey & Glass 1977], the standard
 reservoir-computing benchmark [Jaeger & Haas 2004]. The paper initialises it with "a
 fixed sequence of 18 values" (``tau = 21`` needs 22); here the history
 ``y[0..tau]`` is a constant (default 1.2), the first ``washout`` (default 100) values
-after it are discarded, and the series is mean-centred.
+after it are discarded. :class:`MackeyGlass` is a series source
+(:mod:`nwnbook.task.series`) for any integer delay ``tau >= 1``.
+
+References
+----------
+.. [1] M. C. Mackey and L. Glass, "Oscillation and chaos in physiological control
+   systems", Science 197, 287-289 (1977).
+.. [2] H. Jaeger and H. Haas, "Harnessing nonlinearity: predicting chaotic systems and
+   saving energy in wireless communication", Science 304, 78-80 (2004).
+
+Examples
+--------
+>>> s = mackey_glass(500, MackeyGlass(tau=17))
+>>> s.raw.shape
+(500,)
+>>> y, p = s.raw, s.params   # Eq. 2 holds along the series
+>>> lag = y[100 - p.tau]
+>>> bool(abs(y[101] - (y[100] - p.gamma * y[100] + p.beta * lag / (1 + lag**p.exponent))) < 1e-12)
+True
+>>> MackeyGlass(tau=18).slug
+'tau18'
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, fields
+from functools import lru_cache
 
 import numba
 import numpy as np
+
+from ..errors import NwnbookError, check_int, check_real
 
 __all__ = ["MGSeries", "MackeyGlass", "lyapunov_exponent", "mackey_glass"]
 
@@ -30,7 +50,7 @@ class MackeyGlass:
     Parameters
     ----------
     tau : int
-        Delay (steps), >= 1. The paper uses 18 and 21.
+        Delay (steps), any integer >= 1. The paper uses 18 and 21.
     beta, gamma : float
         Production and decay rates; defaults 0.2 and 0.1.
     exponent : float
@@ -48,25 +68,42 @@ class MackeyGlass:
     history: float = 1.2
     washout: int = 100
 
+    kind = "mackey-glass"
+
     def __post_init__(self) -> None:
-        if (
-            isinstance(self.tau, bool)
-            or not isinstance(self.tau, (int, np.integer))
-            or self.tau < 1
-        ):
-            raise ValueError(f"MackeyGlass.tau must be an integer >= 1, got {self.tau!r}")
-        if (
-            isinstance(self.washout, bool)
-            or not isinstance(self.washout, (int, np.integer))
-            or (self.washout < 0)
-        ):
-            raise ValueError(f"MackeyGlass.washout must be an integer >= 0, got {self.washout!r}")
+        check_int("MackeyGlass.tau", self.tau, low=1)
+        check_int("MackeyGlass.washout", self.washout, low=0)
         for name in ("beta", "exponent", "history"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise ValueError(f"MackeyGlass.{name} must be a finite number > 0, got {value!r}")
-        if not (math.isfinite(self.gamma) and 0 < self.gamma < 1):
-            raise ValueError(f"MackeyGlass.gamma must lie in (0, 1), got {self.gamma!r}")
+            check_real(f"MackeyGlass.{name}", getattr(self, name), low=0, low_open=True)
+        check_real("MackeyGlass.gamma", self.gamma, 0, 1, low_open=True, high_open=True)
+
+    # ------------------------------------------------------------ series source
+    @property
+    def slug(self) -> str:
+        """Short name for files and studies: ``tau<tau>`` (plus the changed fields)."""
+        changed = [
+            f"{f.name}{getattr(self, f.name):g}"
+            for f in fields(self)
+            if f.name != "tau" and getattr(self, f.name) != f.default
+        ]
+        return "-".join([f"tau{self.tau}", *changed])
+
+    @property
+    def label(self) -> str:
+        """Name for figures and tables."""
+        return f"Mackey–Glass τ = {self.tau}"
+
+    def generate(self, n_steps: int) -> np.ndarray:
+        """The raw series, shape (n_steps,) (:func:`mackey_glass`)."""
+        return mackey_glass(n_steps, self).raw
+
+    def lyapunov_exponent(self) -> float:
+        """Largest Lyapunov exponent per step (:func:`lyapunov_exponent`, cached)."""
+        return _cached_lyapunov(self)
+
+    def to_dict(self) -> dict:
+        """JSON-ready parameters with the source's ``kind``."""
+        return {"kind": self.kind, **asdict(self)}
 
 
 @dataclass(frozen=True)
@@ -117,10 +154,9 @@ def mackey_glass(n_steps: int, params: MackeyGlass | None = None, **kw) -> MGSer
         beta raw[n-tau] / (1 + raw[n-tau]^p)`` for ``n >= tau``.
     """
     if params is not None and kw:
-        raise ValueError("give either params or keyword arguments, not both")
+        raise NwnbookError("give either params or keyword arguments, not both")
     p = params or MackeyGlass(**kw)
-    if isinstance(n_steps, bool) or not isinstance(n_steps, (int, np.integer)) or n_steps < 2:
-        raise ValueError(f"n_steps must be an integer >= 2, got {n_steps!r}")
+    check_int("n_steps", n_steps, low=2)
     start = p.tau + 1 + p.washout
     y = _iterate(start + n_steps, p.tau, p.beta, p.gamma, p.exponent, p.history)[start:]
     mean = float(y.mean())
@@ -163,7 +199,11 @@ def lyapunov_exponent(
     ~113 and ~100 steps.
     """
     p = params or MackeyGlass(**kw)
-    if n_steps < 1000:
-        raise ValueError(f"n_steps must be >= 1000 for a stable estimate, got {n_steps!r}")
+    check_int("n_steps (for a stable estimate)", n_steps, low=1000)
     y = mackey_glass(n_steps + transient, p).raw[transient:]
     return float(_lyapunov(y, p.tau, p.beta, p.gamma, p.exponent, 10))
+
+
+@lru_cache(maxsize=64)
+def _cached_lyapunov(params: MackeyGlass) -> float:
+    return lyapunov_exponent(params)

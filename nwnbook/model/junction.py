@@ -1,52 +1,81 @@
 """Memristive junction model: the state equation (paper Eq. 1) and tunnelling conductance.
 
 Each nanowire-nanowire junction carries a filament state ``lambda`` (V s, the time
-integral of the over-threshold voltage, called "flux" in the group's code). The
-state grows when the junction voltage exceeds ``v_set``, holds between the two
-thresholds, and decays towards zero below ``v_reset``:
-
-.. math::
-
-    \\dot\\lambda = \\begin{cases}
-        \\eta\\,(|v| - V_{set})\\,\\mathrm{sgn}(v) & |v| > V_{set} \\\\
-        0 & V_{reset} \\le |v| \\le V_{set} \\\\
-        \\eta\\,b\\,(|v| - V_{reset})\\,\\mathrm{sgn}(\\lambda) & |v| < V_{reset}
-    \\end{cases}
-
-integrated with an explicit Euler step of ``dt`` seconds and clipped to
-``[-lambda_max, lambda_max]``. The conductance is Simmons' low-voltage tunnelling
-formula through a gap ``d`` (nm) in series with the filament resistance ``r_on``,
-in parallel with the residual ``r_off`` [Hochstetter et al. 2021]:
-
-.. math::
-
-    d = \\max\\left(0, d_0 \\frac{\\lambda_{crit} - |\\lambda|}{\\lambda_{crit}}\\right),\\quad
-    R_t = \\frac{2}{A}\\,\\frac{d^2}{\\sqrt{\\varphi}}\\,\\frac{e^{C_0 \\varphi^2 d}}{J_1},\\quad
-    g = \\frac{1}{R_t + R_{on}} + \\frac{1}{R_{off}}
-
-The constants are those of the group's public simulator (Xu et al. 2025; Zhu et al.);
-``g`` spans 7.75e-8 S (``lambda = 0``) to 7.76e-5 S (``|lambda| >= lambda_crit``).
+integral of the over-threshold voltage, called "flux" in the group's code). The state
+grows when the junction voltage exceeds ``v_set``, holds between the two thresholds,
+and decays towards zero below ``v_reset`` (paper Eq. 1, :eq:`eq-junction-state` in the
+book's model page), integrated with an explicit Euler step of ``dt`` seconds and
+clipped to ``[-lambda_max, lambda_max]``. The conductance is Simmons' low-voltage
+tunnelling formula through a gap ``d`` (nm) in series with the filament resistance
+``r_on``, in parallel with the residual ``r_off`` (:eq:`eq-conductance`)
+[Hochstetter et al. 2021]. The constants are those of the group's public simulator
+(Xu et al. 2025; Zhu et al.); ``g`` spans 7.75e-8 S (``lambda = 0``) to 7.76e-5 S
+(``|lambda| >= lambda_crit``).
 
 The scalar kernels below are compiled with numba and are the single implementation
 used both by the vectorised NumPy functions of this module and by the simulator's
-fused time loop (:mod:`nwnbook.simulate`).
+fused time loop (:mod:`nwnbook.model.simulate`). They take the constants as a
+:class:`JunctionConstants` record (:meth:`JunctionParams.constants`).
+
+Examples
+--------
+>>> import numpy as np
+>>> p = JunctionParams()
+>>> g = conductance(np.array([0.0, 0.02]), p)
+>>> bool(g[1] / g[0] > 900)   # about three orders of magnitude
+True
+>>> update_state(np.array([0.0]), np.array([0.02]), dt=0.05, params=p)  # eta (|v| - V_set) dt
+array([0.0005])
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from typing import NamedTuple
 
 import numba
 import numpy as np
 
+from ..errors import NwnbookError, check_real
+
 __all__ = [
+    "JunctionConstants",
     "JunctionParams",
     "conductance",
-    "pack_constants",
     "state_rate",
     "update_state",
 ]
+
+
+class JunctionConstants(NamedTuple):
+    """The junction constants as the compiled kernels read them (derived from
+    :class:`JunctionParams` by :meth:`JunctionParams.constants`)."""
+
+    v_set: float
+    """Growth threshold (V)."""
+    v_reset: float
+    """Decay threshold (V)."""
+    boost: float
+    """Decay-rate factor b."""
+    eta: float
+    """Rate prefactor (1/s)."""
+    lambda_crit: float
+    """State at which the gap closes (V s)."""
+    lambda_max: float
+    """Bound on |lambda| (V s)."""
+    r_on: float
+    """Filament resistance (Ohm)."""
+    g_residual: float
+    """Residual conductance 1/R_off (S)."""
+    gap_max: float
+    """Gap at lambda = 0 (nm)."""
+    gap_exponent: float
+    """C_0 phi^2: the exponent per nm of gap."""
+    tunnel_prefactor: float
+    """2 / (A sqrt(phi) J_1): R_t = prefactor d^2 exp(gap_exponent d)."""
+    decay_stops_at_zero: bool
+    """Clamp a decay step that would cross zero."""
 
 
 @dataclass(frozen=True)
@@ -119,22 +148,34 @@ class JunctionParams:
             "area",
         )
         for name in positive:
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise ValueError(
-                    f"JunctionParams.{name} must be a finite number > 0, got {value!r}"
-                )
-        if not (math.isfinite(self.v_reset) and 0 <= self.v_reset <= self.v_set):
-            raise ValueError(
-                f"JunctionParams.v_reset must lie in [0, v_set={self.v_set}], got {self.v_reset!r}"
-            )
+            check_real(f"JunctionParams.{name}", getattr(self, name), low=0, low_open=True)
+        check_real("JunctionParams.v_reset", self.v_reset, low=0, high=self.v_set, unit="V")
         if self.lambda_max < self.lambda_crit:
-            raise ValueError(
+            raise NwnbookError(
                 f"JunctionParams.lambda_max must be >= lambda_crit={self.lambda_crit}, "
                 f"got {self.lambda_max!r}"
             )
         if self.r_on >= self.r_off:
-            raise ValueError(f"JunctionParams.r_on must be < r_off={self.r_off}, got {self.r_on!r}")
+            raise NwnbookError(
+                f"JunctionParams.r_on must be < r_off={self.r_off}, got {self.r_on!r}"
+            )
+
+    def constants(self) -> JunctionConstants:
+        """The record the compiled kernels take."""
+        return JunctionConstants(
+            v_set=float(self.v_set),
+            v_reset=float(self.v_reset),
+            boost=float(self.boost),
+            eta=float(self.eta),
+            lambda_crit=float(self.lambda_crit),
+            lambda_max=float(self.lambda_max),
+            r_on=float(self.r_on),
+            g_residual=1.0 / self.r_off,
+            gap_max=float(self.gap_max),
+            gap_exponent=float(self.c0 * self.phi**2),
+            tunnel_prefactor=2.0 / self.area / math.sqrt(self.phi) / self.j1,
+            decay_stops_at_zero=bool(self.decay_stops_at_zero),
+        )
 
     @property
     def g_off(self) -> float:
@@ -151,55 +192,35 @@ class JunctionParams:
         return asdict(self)
 
 
-def pack_constants(p: JunctionParams) -> tuple[float, ...]:
-    """Pack the parameters into the flat float tuple the numba kernels take."""
-    tunnel_prefactor = 2.0 / p.area / math.sqrt(p.phi) / p.j1
-    return (
-        p.v_set,
-        p.v_reset,
-        p.boost,
-        p.eta,
-        p.lambda_crit,
-        p.lambda_max,
-        p.r_on,
-        1.0 / p.r_off,
-        p.gap_max,
-        p.c0 * p.phi**2,
-        tunnel_prefactor,
-        1.0 if p.decay_stops_at_zero else 0.0,
-    )
-
-
 @numba.njit(cache=True, inline="always")
-def g_scalar(lam: float, par: tuple) -> float:  # pragma: no cover - compiled
-    """Tunnelling conductance g(lambda) (S) of one junction; ``par`` from ``pack_constants``."""
-    lambda_crit = par[4]
-    d = par[8] * (lambda_crit - abs(lam)) / lambda_crit
+def g_scalar(lam: float, c: JunctionConstants) -> float:  # pragma: no cover - compiled
+    """Tunnelling conductance g(lambda) (S) of one junction (:eq:`eq-conductance`)."""
+    d = c.gap_max * (c.lambda_crit - abs(lam)) / c.lambda_crit
     if d <= 0.0:
-        return 1.0 / par[6] + par[7]
-    r_t = par[10] * d * d * math.exp(par[9] * d)
-    return 1.0 / (r_t + par[6]) + par[7]
+        return 1.0 / c.r_on + c.g_residual
+    r_t = c.tunnel_prefactor * d * d * math.exp(c.gap_exponent * d)
+    return 1.0 / (r_t + c.r_on) + c.g_residual
 
 
 @numba.njit(cache=True, inline="always")
-def rate_scalar(lam: float, v: float, par: tuple) -> float:  # pragma: no cover - compiled
+def rate_scalar(lam: float, v: float, c: JunctionConstants) -> float:  # pragma: no cover
     """Right-hand side of Eq. 1, d(lambda)/dt (V), for junction voltage ``v`` (V)."""
     av = abs(v)
-    if av > par[0]:
-        return par[3] * (av - par[0]) * (1.0 if v > 0.0 else -1.0)
-    if av < par[1]:
+    if av > c.v_set:
+        return c.eta * (av - c.v_set) * (1.0 if v > 0.0 else -1.0)
+    if av < c.v_reset:
         sgn = 1.0 if lam > 0.0 else (-1.0 if lam < 0.0 else 0.0)
-        return par[3] * par[2] * (av - par[1]) * sgn
+        return c.eta * c.boost * (av - c.v_reset) * sgn
     return 0.0
 
 
 @numba.njit(cache=True, inline="always")
-def step_scalar(lam: float, v: float, dt: float, par: tuple) -> float:  # pragma: no cover
+def step_scalar(lam: float, v: float, dt: float, c: JunctionConstants) -> float:  # pragma: no cover
     """One Euler step of Eq. 1 with clipping to +-lambda_max; optional stop at zero."""
-    new = lam + dt * rate_scalar(lam, v, par)
-    if par[11] != 0.0 and abs(v) < par[1] and new * lam < 0.0:
+    new = lam + dt * rate_scalar(lam, v, c)
+    if c.decay_stops_at_zero and abs(v) < c.v_reset and new * lam < 0.0:
         new = 0.0
-    lam_max = par[5]
+    lam_max = c.lambda_max
     if new > lam_max:
         return lam_max
     if new < -lam_max:
@@ -208,35 +229,37 @@ def step_scalar(lam: float, v: float, dt: float, par: tuple) -> float:  # pragma
 
 
 @numba.njit(cache=True)
-def _conductance_array(lam: np.ndarray, par: tuple) -> np.ndarray:  # pragma: no cover
+def _conductance_array(lam: np.ndarray, c: JunctionConstants) -> np.ndarray:  # pragma: no cover
     out = np.empty_like(lam)
     for i in range(lam.size):
-        out[i] = g_scalar(lam[i], par)
+        out[i] = g_scalar(lam[i], c)
     return out
 
 
 @numba.njit(cache=True)
-def _rate_array(lam: np.ndarray, v: np.ndarray, par: tuple) -> np.ndarray:  # pragma: no cover
+def _rate_array(
+    lam: np.ndarray, v: np.ndarray, c: JunctionConstants
+) -> np.ndarray:  # pragma: no cover
     out = np.empty_like(lam)
     for i in range(lam.size):
-        out[i] = rate_scalar(lam[i], v[i], par)
+        out[i] = rate_scalar(lam[i], v[i], c)
     return out
 
 
 @numba.njit(cache=True)
 def _step_array(
-    lam: np.ndarray, v: np.ndarray, dt: float, par: tuple
+    lam: np.ndarray, v: np.ndarray, dt: float, c: JunctionConstants
 ) -> np.ndarray:  # pragma: no cover
     out = np.empty_like(lam)
     for i in range(lam.size):
-        out[i] = step_scalar(lam[i], v[i], dt, par)
+        out[i] = step_scalar(lam[i], v[i], dt, c)
     return out
 
 
 def _as_float_array(name: str, x: np.ndarray | float) -> np.ndarray:
     arr = np.ascontiguousarray(np.asarray(x, dtype=np.float64)).ravel()
     if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite (no NaN or inf)")
+        raise NwnbookError(f"{name} must be finite (no NaN or inf)")
     return arr
 
 
@@ -257,7 +280,7 @@ def conductance(lam: np.ndarray | float, params: JunctionParams | None = None) -
     """
     p = params or JunctionParams()
     arr = _as_float_array("lam", lam)
-    return _conductance_array(arr, pack_constants(p)).reshape(np.shape(lam))
+    return _conductance_array(arr, p.constants()).reshape(np.shape(lam))
 
 
 def state_rate(
@@ -274,10 +297,10 @@ def state_rate(
     p = params or JunctionParams()
     lam_arr, v_arr = _as_float_array("lam", lam), _as_float_array("v", v)
     if lam_arr.shape != v_arr.shape:
-        raise ValueError(
+        raise NwnbookError(
             f"lam and v must have the same shape, got {lam_arr.shape} and {v_arr.shape}"
         )
-    return _rate_array(lam_arr, v_arr, pack_constants(p)).reshape(np.shape(lam))
+    return _rate_array(lam_arr, v_arr, p.constants()).reshape(np.shape(lam))
 
 
 def update_state(
@@ -305,11 +328,10 @@ def update_state(
         The new states (V s).
     """
     p = params or JunctionParams()
-    if not (np.isfinite(dt) and dt > 0):
-        raise ValueError(f"dt must be a finite number of seconds > 0, got {dt!r}")
+    check_real("dt", dt, low=0, low_open=True, unit="s")
     lam_arr, v_arr = _as_float_array("lam", lam), _as_float_array("v", v)
     if lam_arr.shape != v_arr.shape:
-        raise ValueError(
+        raise NwnbookError(
             f"lam and v must have the same shape, got {lam_arr.shape} and {v_arr.shape}"
         )
-    return _step_array(lam_arr, v_arr, float(dt), pack_constants(p)).reshape(np.shape(lam))
+    return _step_array(lam_arr, v_arr, float(dt), p.constants()).reshape(np.shape(lam))

@@ -30,6 +30,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import NwnbookError
+
 __all__ = ["InputMap", "InputScheme", "Normaliser", "make_input_map"]
 
 SCHEMES = ("weighted", "uniform")
@@ -54,9 +56,9 @@ class InputScheme:
 
     def __post_init__(self) -> None:
         if self.kind not in SCHEMES:
-            raise ValueError(f"InputScheme.kind must be one of {SCHEMES}, got {self.kind!r}")
+            raise NwnbookError(f"InputScheme.kind must be one of {SCHEMES}, got {self.kind!r}")
         if self.normalisation not in NORMALISATIONS:
-            raise ValueError(
+            raise NwnbookError(
                 f"InputScheme.normalisation must be one of {NORMALISATIONS}, "
                 f"got {self.normalisation!r}"
             )
@@ -65,7 +67,7 @@ class InputScheme:
             and math.isfinite(self.alpha)
             and 0 < self.alpha <= 100
         ):
-            raise ValueError(f"InputScheme.alpha must lie in (0, 100] V, got {self.alpha!r}")
+            raise NwnbookError(f"InputScheme.alpha must lie in (0, 100] V, got {self.alpha!r}")
 
 
 @dataclass(frozen=True)
@@ -81,7 +83,7 @@ class Normaliser:
         y = np.asarray(y, dtype=np.float64)
         scale = float(y.std()) if normalisation == "standardised" else 1.0
         if not scale > 0:
-            raise ValueError("the training signal is constant; cannot standardise it")
+            raise NwnbookError("the training signal is constant; cannot standardise it")
         return cls(mean=float(y.mean()), scale=scale)
 
     def forward(self, y: np.ndarray | float) -> np.ndarray:
@@ -118,7 +120,7 @@ class InputMap:
 def make_input_map(scheme: InputScheme, n_inputs: int, seed: int) -> InputMap:
     """Seeded input weights and biases of ``scheme`` for ``n_inputs`` electrodes."""
     if isinstance(n_inputs, bool) or not isinstance(n_inputs, (int, np.integer)) or n_inputs < 1:
-        raise ValueError(f"n_inputs must be an integer >= 1, got {n_inputs!r}")
+        raise NwnbookError(f"n_inputs must be an integer >= 1, got {n_inputs!r}")
     a = float(scheme.alpha)
     if scheme.kind == "uniform":
         return InputMap(np.full(n_inputs, a), np.zeros(n_inputs), scheme, seed)

@@ -30,6 +30,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from ..errors import NwnbookError
+
 __all__ = ["RidgeReadout", "fit_ridge", "select_readout_nodes", "vn_features"]
 
 
@@ -37,7 +39,7 @@ def select_readout_nodes(candidates: np.ndarray, n_readout: int, seed: int) -> n
     """A seeded, sorted choice of ``n_readout`` nodes among ``candidates``."""
     candidates = np.asarray(candidates)
     if not (1 <= n_readout <= candidates.size):
-        raise ValueError(
+        raise NwnbookError(
             f"n_readout must lie in [1, {candidates.size}] (the free nodes), got {n_readout!r}"
         )
     rng = np.random.default_rng(seed)
@@ -60,7 +62,7 @@ def vn_features(voltages: np.ndarray, n_virtual: int) -> np.ndarray:
     """
     v = np.asarray(voltages)
     if v.ndim != 2 or v.shape[0] % n_virtual:
-        raise ValueError(f"voltages must have shape (S * {n_virtual}, R), got {v.shape}")
+        raise NwnbookError(f"voltages must have shape (S * {n_virtual}, R), got {v.shape}")
     return v.reshape(v.shape[0] // n_virtual, n_virtual * v.shape[1])
 
 
@@ -109,11 +111,11 @@ def fit_ridge(
     x = np.asarray(features, dtype=np.float64)
     y = np.asarray(targets, dtype=np.float64) - np.asarray(skip, dtype=np.float64)
     if x.ndim != 2 or y.shape != (x.shape[0],):
-        raise ValueError(f"features (N, d) and targets (N,) must agree, got {x.shape}, {y.shape}")
+        raise NwnbookError(f"features (N, d) and targets (N,) must agree, got {x.shape}, {y.shape}")
     if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
-        raise ValueError("features and targets must be finite")
+        raise NwnbookError("features and targets must be finite")
     if not (np.isfinite(ridge) and ridge >= 0):
-        raise ValueError(f"ridge (lambda) must be a finite number >= 0, got {ridge!r}")
+        raise NwnbookError(f"ridge (lambda) must be a finite number >= 0, got {ridge!r}")
     x_mean = x.mean(axis=0) if bias else np.zeros(x.shape[1])
     y_mean = float(y.mean()) if bias else 0.0
     xc, yc = x - x_mean, y - y_mean

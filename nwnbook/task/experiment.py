@@ -3,7 +3,7 @@
 Data flow (paper sections 2.2–2.5)::
 
     network + electrodes --+
-    Mackey–Glass y -> u ---+-> electrode voltages -> Simulator -> readout voltages
+    series source y -> u --+-> electrode voltages -> Simulator -> readout voltages
                                                                       |
     features (non-VN or VN) -> ridge with skip (Eq. 3-4) -> y_hat -> metrics
                  ^                                            |
@@ -17,12 +17,27 @@ value (``y_true[0] = y_M``); after it every input is the previous prediction, wi
 access to the true signal. Metrics are computed in the units of the raw series
 (NRMSE is invariant to the affine normalisation).
 
+The series comes from any series source (:mod:`nwnbook.task.series`; the paper's is
+Mackey–Glass, Eq. 2), and the metric windows are parameters: ``score_window`` (the
+paper's T = 100: accuracy, Table 1, the tuning objective) and ``long_window`` (T = 500:
+spectra and the Jensen–Shannon distance).
+
 A run whose prediction becomes non-finite or leaves ``|u| <= divergence_bound *
 max|u_train|`` is stopped and marked ``diverged`` (step ``diverged_at``); the metrics of
 every window that contains that step take the worst values (:data:`NRMSE_DIVERGED`,
-:data:`nwnbook.metrics.JS_MAX`), windows that end before it are scored as they are
+:data:`nwnbook.task.metrics.JS_MAX`), windows that end before it are scored as they are
 (``diverged_100`` says whether the T = 100 window is hit), and the rest of the trajectory
 holds the last accepted prediction, so no NaN reaches a table, a plot or Optuna.
+
+Examples
+--------
+>>> cfg = ExperimentConfig("nonvn", 18, t_train=200, washout=20, horizon=100,
+...                        n_nodes=40, n_inputs=4)
+>>> result = run_experiment(cfg)
+>>> sorted(k for k in result.metrics if k.startswith("accuracy"))
+['accuracy_100']
+>>> result.y_pred.shape
+(100,)
 """
 
 from __future__ import annotations
@@ -30,46 +45,36 @@ from __future__ import annotations
 import json
 import math
 import time
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
 import numpy as np
 
-from .circuit import choose_electrodes
+from ..errors import NwnbookError, check_int, check_real
+from ..model import JunctionParams, NanowireNetwork, Record, Simulator, SolverOptions
+from ..model.electrodes import choose_electrodes, free_nodes, n_free
+from ..model.network import paper_network
 from .inputs import InputScheme, Normaliser, make_input_map
-from .junction import JunctionParams
-from .mackey_glass import MackeyGlass, lyapunov_exponent, mackey_glass
-from .metrics import JS_MAX, floors, js_distance, nrmse, valid_prediction_time
-from .network import NanowireNetwork, paper_network
+from .mackey_glass import MackeyGlass
+from .metrics import JS_MAX, floors, js_distance, metric_key, nrmse, valid_prediction_time
 from .readout import fit_ridge, select_readout_nodes, vn_features
-from .simulate import Record, Simulator, SolverOptions
+from .series import SeriesSource, series_from_dict
 
 __all__ = [
-    "DEFAULTS",
+    "METHODS",
     "NRMSE_DIVERGED",
-    "PAPER_PRESETS",
     "ExperimentConfig",
     "ExperimentResult",
-    "preset",
     "run_experiment",
 ]
 
 METHODS = ("nonvn", "vn")
-HEADLINE_METRICS = (
-    "accuracy_100",
-    "floor_mean_accuracy_100",
-    "floor_last_value_accuracy_100",
-    "train_accuracy",
-    "nrmse_500",
-    "js_500",
-    "js_500_calibration",
-    "valid_steps",
-)
-"""The metrics a report shows first (all are in ``ExperimentResult.metrics``)."""
+"""The two readouts: all node voltages once per input (non-VN); virtual nodes (VN)."""
 NRMSE_DIVERGED = 2.0
 """NRMSE given to a diverged run: above any bounded prediction's (|u| <= 2 max|u_train|)."""
 
 _CALIBRATION_OFFSET = 3000  # steps between the true window and the unrelated true window
+_DEFAULT_SERIES = MackeyGlass(tau=18)
 
 
 @dataclass(frozen=True)
@@ -79,12 +84,13 @@ class ExperimentConfig:
     Parameters
     ----------
     method : {"nonvn", "vn"}
-    tau : int
-        Mackey–Glass delay (18 or 21 in the paper).
+    series : SeriesSource or int
+        The signal to predict (:mod:`nwnbook.task.series`); an integer is the delay of
+        the Mackey–Glass map (18 or 21 in the paper; any integer >= 1).
     alpha : float
         Input amplitude (V per unit of normalised u).
     ridge : float
-        Ridge regularisation ``lambda``.
+        Ridge regularisation ``lambda`` (paper Eq. 4).
     t_train : int
         Teacher-forced training pairs.
     dt : float
@@ -100,13 +106,17 @@ class ExperimentConfig:
         (default): every free node, as in the paper. The paper names readout selection
         for non-VN as an open question.
     scheme, normalisation : str
-        See :mod:`nwnbook.inputs`.
+        See :mod:`nwnbook.task.inputs`.
     washout : int
         Reservoir washout (input values) before training; not stated in the paper.
     horizon : int
-        Autonomous steps (>= 500 for the long-horizon metrics).
-    n_nodes, n_inputs : int
-        Network size and input electrodes (500 and 25).
+        Autonomous steps (>= ``long_window`` for the long-horizon metrics).
+    score_window, long_window : int
+        Metric windows (steps): accuracy and NRMSE over the first ``score_window``
+        autonomous steps (the paper's T = 100), spectra and the Jensen–Shannon distance
+        over ``long_window`` (T = 500); NRMSE and the floors over both.
+    n_nodes, n_inputs, n_ground : int
+        Network size, input electrodes and grounded nodes (500, 25 and 1).
     network_seed, electrode_seed, weight_seed : int
         Seeds of the wire drop, of the electrode and readout-node choice, and of the
         input weights and biases.
@@ -119,7 +129,7 @@ class ExperimentConfig:
     """
 
     method: str = "nonvn"
-    tau: int = 18
+    series: SeriesSource = _DEFAULT_SERIES
     alpha: float = 0.5
     ridge: float = 1e-5
     t_train: int = 5000
@@ -132,8 +142,11 @@ class ExperimentConfig:
     normalisation: str = "centred"
     washout: int = 200
     horizon: int = 500
+    score_window: int = 100
+    long_window: int = 500
     n_nodes: int = 500
     n_inputs: int = 25
+    n_ground: int = 1
     network_seed: int = 0
     electrode_seed: int = 0
     weight_seed: int = 0
@@ -143,46 +156,40 @@ class ExperimentConfig:
 
     def __post_init__(self) -> None:
         if self.method not in METHODS:
-            raise ValueError(f"method must be one of {METHODS}, got {self.method!r}")
+            raise NwnbookError(f"method must be one of {METHODS}, got {self.method!r}")
+        if isinstance(self.series, int) and not isinstance(self.series, bool):
+            object.__setattr__(self, "series", MackeyGlass(tau=check_int("tau", self.series, 1)))
+        if not isinstance(self.series, SeriesSource):
+            raise NwnbookError(
+                f"series must be a series source or a Mackey–Glass delay, got {self.series!r}"
+            )
         ints = {
-            "tau": 1,
             "t_train": 10,
             "n_virtual": 1,
             "n_readout": 1,
             "washout": 0,
-            "horizon": 10,
+            "score_window": 2,
             "n_nodes": 10,
             "n_inputs": 1,
+            "n_ground": 1,
             "network_seed": 0,
             "electrode_seed": 0,
             "weight_seed": 0,
         }
         for name, low in ints.items():
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
-                raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
-        positive = {"dt": 10.0, "period": 10.0, "divergence_bound": 1e6, "vpt_threshold": 10.0}
-        for name, high in positive.items():
-            value = getattr(self, name)
-            if not (math.isfinite(value) and 0 < value <= high):
-                raise ValueError(f"{name} must lie in (0, {high}], got {value!r}")
-        if not (math.isfinite(self.ridge) and self.ridge >= 0):
-            raise ValueError(f"ridge must be a finite number >= 0, got {self.ridge!r}")
+            check_int(name, getattr(self, name), low=low)
+        check_int("long_window", self.long_window, low=max(8, self.score_window))
+        check_int("horizon", self.horizon, low=max(10, self.score_window))
+        highs = {"dt": 10.0, "period": 10.0, "divergence_bound": 1e6, "vpt_threshold": 10.0}
+        for name, high in highs.items():
+            check_real(name, getattr(self, name), 0, high, low_open=True)
+        check_real("ridge", self.ridge, low=0)
         InputScheme(self.scheme, self.alpha, self.normalisation)  # validates those three
-        free = self.n_nodes - self.n_inputs - 1
-        if self.nonvn_nodes is not None and (
-            isinstance(self.nonvn_nodes, bool)
-            or not isinstance(self.nonvn_nodes, (int, np.integer))
-            or not 1 <= self.nonvn_nodes <= free
-        ):
-            raise ValueError(
-                f"nonvn_nodes must be None or an integer in [1, {free}], got {self.nonvn_nodes!r}"
-            )
-        if self.method == "vn" and self.n_readout > free:
-            raise ValueError(
-                f"n_readout must lie in [1, {free}] (nodes that are neither input nor ground), "
-                f"got {self.n_readout}"
-            )
+        free = n_free(self.n_nodes, self.n_inputs, self.n_ground)
+        if self.nonvn_nodes is not None:
+            check_int("nonvn_nodes (None or)", self.nonvn_nodes, 1, free)
+        if self.method == "vn":
+            check_int("n_readout (free nodes)", self.n_readout, 1, free)
 
     @property
     def substeps(self) -> int:
@@ -194,70 +201,42 @@ class ExperimentConfig:
         """Simulated time step (s)."""
         return self.period / self.n_virtual if self.method == "vn" else self.dt
 
+    @property
+    def n_free(self) -> int:
+        """Nodes that are neither inputs nor grounds."""
+        return n_free(self.n_nodes, self.n_inputs, self.n_ground)
+
     def with_seed(self, seed: int) -> ExperimentConfig:
         """The same configuration on realisation ``seed`` (network, electrodes, weights)."""
         return replace(self, network_seed=seed, electrode_seed=seed, weight_seed=seed)
 
     def to_dict(self) -> dict:
-        """Plain dictionary (JSON)."""
-        return asdict(self)
+        """Plain dictionary (JSON); :meth:`from_dict` reads it back."""
+        out = {f.name: getattr(self, f.name) for f in fields(self)}
+        out["series"] = self.series.to_dict()
+        return out
 
-
-# The paper's representative hyperparameters (section 2.5). They were found for the
-# paper's own input scaling, which is not fully specified; kept as presets.
-PAPER_PRESETS: dict[tuple[str, int], ExperimentConfig] = {
-    ("nonvn", 18): ExperimentConfig("nonvn", 18, alpha=0.094, ridge=2.1e-4, t_train=32616),
-    ("nonvn", 21): ExperimentConfig("nonvn", 21, alpha=0.284, ridge=3.1e-8, t_train=23634),
-    ("vn", 18): ExperimentConfig(
-        "vn", 18, alpha=3.094, ridge=7.29e-5, t_train=1000, period=20 * 2.875e-3, n_readout=452
-    ),
-    ("vn", 21): ExperimentConfig(
-        "vn", 21, alpha=1.794, ridge=1.99e-3, t_train=1000, period=20 * 5.691e-3, n_readout=470
-    ),
-}
-"""Paper section 2.5 (VN period T = 20 x dt with dt = 2.875 ms and 5.691 ms)."""
-
-DEFAULTS: dict[tuple[str, int], ExperimentConfig] = {
-    ("nonvn", 18): ExperimentConfig("nonvn", 18, alpha=0.5, ridge=1e-5, t_train=5000),
-    ("nonvn", 21): ExperimentConfig("nonvn", 21, alpha=1.0, ridge=1e-5, t_train=5000),
-    ("vn", 18): ExperimentConfig(
-        "vn", 18, alpha=1.0, ridge=1e-5, t_train=3000, period=0.05, n_readout=450
-    ),
-    ("vn", 21): ExperimentConfig(
-        "vn", 21, alpha=1.0, ridge=1e-3, t_train=3000, period=0.1, n_readout=450
-    ),
-}
-"""Defaults of ``nwnbook predict``: the best mean accuracy (T = 100) of small grids per
-(method, tau) on exploration seeds 100-102, weighted centred input
-(``studies/explore_defaults.py``, 2026-12-14). On those seeds: non-VN 0.874 / 0.859 at
-tau 18 / 21 (t_train 5,000); VN 0.849 / 0.825 with the paper's t_train = 1,000 and
-0.903 / 0.849 with t_train = 3,000, which the VN defaults therefore use (a departure
-from the paper's fixed 1,000: 20 x 450 = 9,000 features from 1,000 samples). Reported
-numbers use other seeds."""
-
-
-def preset(method: str, tau: int, which: str = "default") -> ExperimentConfig:
-    """``which = "default"`` (:data:`DEFAULTS`) or ``"paper"`` (:data:`PAPER_PRESETS`)."""
-    table = {"default": DEFAULTS, "paper": PAPER_PRESETS}.get(which)
-    if table is None:
-        raise ValueError(f"preset must be 'default' or 'paper', got {which!r}")
-    if (method, tau) not in table:
-        raise ValueError(
-            f"no preset for method={method!r}, tau={tau!r} (methods {METHODS}, tau 18 or 21)"
-        )
-    return table[(method, tau)]
+    @classmethod
+    def from_dict(cls, data: dict) -> ExperimentConfig:
+        """The configuration written by :meth:`to_dict`."""
+        known = {f.name for f in fields(cls)}
+        unknown = sorted(set(data) - known)
+        if unknown:
+            raise NwnbookError(f"unknown configuration fields: {', '.join(unknown)}")
+        return cls(**{**data, "series": series_from_dict(data["series"])})
 
 
 @dataclass
 class ExperimentResult:
-    """Metrics and trajectories of one run (raw Mackey–Glass units).
+    """Metrics and trajectories of one run (raw series units).
 
     Attributes
     ----------
     config : ExperimentConfig
     metrics : dict
         ``accuracy_100``, ``nrmse_100``, ``nrmse_500``, ``js_500``, ``train_accuracy``,
-        ``train_nrmse``, floors, valid prediction time, ``diverged`` ...
+        ``train_nrmse``, floors, valid prediction time, ``diverged`` ... (keys from
+        :func:`nwnbook.task.metrics.metric_key` with the config's windows).
     y_true, y_pred : numpy.ndarray, shape (horizon,)
         The autonomous window, from the first closed-loop value.
     y_train_true, y_train_pred : numpy.ndarray, shape (t_train,)
@@ -274,23 +253,41 @@ class ExperimentResult:
     y_train_pred: np.ndarray
     info: dict = field(default_factory=dict)
 
+    _ARRAYS = ("y_true", "y_pred", "y_train_true", "y_train_pred")
+
     def to_json(self) -> dict:
         """Configuration, metrics and info as a JSON-ready dict."""
         return {"config": self.config.to_dict(), "metrics": self.metrics, "info": self.info}
 
     def save(self, path: str | Path, provenance: dict | None = None) -> Path:
-        """Write the trajectories and the JSON record to ``path`` (.npz)."""
+        """Write the trajectories and the JSON record (with ``provenance``) to ``path`` (.npz)."""
         path = Path(path)
         record = {**self.to_json(), "provenance": provenance or {}}
         np.savez_compressed(
             path,
-            y_true=self.y_true,
-            y_pred=self.y_pred,
-            y_train_true=self.y_train_true,
-            y_train_pred=self.y_train_pred,
+            **{name: getattr(self, name) for name in self._ARRAYS},
             result_json=np.array(json.dumps(record)),
         )
         return path
+
+    @classmethod
+    def load(cls, path: str | Path) -> ExperimentResult:
+        """Read a run written by :meth:`save` (a clear error for a missing or damaged file)."""
+        path = Path(path)
+        if not path.exists():
+            raise NwnbookError(f"{path}: no such run file")
+        try:
+            with np.load(path, allow_pickle=False) as f:
+                arrays = {name: f[name] for name in cls._ARRAYS}
+                record = json.loads(str(f["result_json"]))
+        except (OSError, ValueError, KeyError) as exc:
+            raise NwnbookError(f"{path} cannot be read as a run file: {exc}") from None
+        return cls(
+            config=ExperimentConfig.from_dict(record["config"]),
+            metrics=record["metrics"],
+            info=record.get("info", {}),
+            **arrays,
+        )
 
 
 class _Diverged(Exception):
@@ -319,8 +316,8 @@ def run_experiment(
     c = config
     t_start = time.perf_counter()
     net = network or paper_network(c.network_seed, n_nodes=c.n_nodes)
-    inputs, ground = choose_electrodes(net.n_nodes, c.n_inputs, c.electrode_seed)
-    free = np.setdiff1d(np.arange(net.n_nodes), np.concatenate([inputs, ground]))
+    inputs, ground = choose_electrodes(net.n_nodes, c.n_inputs, c.electrode_seed, c.n_ground)
+    free = free_nodes(net.n_nodes, inputs, ground)
     if c.method == "vn":
         nodes = select_readout_nodes(free, c.n_readout, seed=c.electrode_seed)
     elif c.nonvn_nodes is not None:
@@ -331,10 +328,7 @@ def run_experiment(
         InputScheme(c.scheme, c.alpha, c.normalisation), c.n_inputs, c.weight_seed
     )
     m_total = c.washout + c.t_train + 1
-    series = mackey_glass(
-        m_total + c.horizon + _CALIBRATION_OFFSET + c.horizon, MackeyGlass(tau=c.tau)
-    )
-    y = series.raw
+    y = c.series.generate(m_total + c.horizon + _CALIBRATION_OFFSET + c.horizon)
     norm = Normaliser.fit(y[:m_total], c.normalisation)
     u = norm.forward(y)
 
@@ -409,7 +403,7 @@ def run_experiment(
         "input_weights": imap.weights.tolist(),
         "input_bias": imap.bias.tolist(),
         "normaliser": {"mean": norm.mean, "scale": norm.scale},
-        "mg_mean": series.mean,
+        "series_mean": float(y.mean()),
         "simulated_steps": int(sim.steps_done),
         "solver": sim.mode,
         "mean_pcg_iterations": float(iterations.mean()) if iterations.size else 0.0,
@@ -424,39 +418,31 @@ def _metrics(
 ) -> dict:
     diverged = diverged_at is not None
     out: dict = {"diverged": diverged, "diverged_at": diverged_at}
-    for n in (100, 500):
+    for n in sorted({c.score_window, c.long_window}):
         if n > c.horizon:
             continue
         t, p = y_true[:n], y_pred[:n]
         # A run that diverges after the window was still bounded inside it.
         hit = diverged and diverged_at < n
-        out[f"diverged_{n}"] = hit
+        out[metric_key("diverged", n)] = hit
         value = NRMSE_DIVERGED if hit else nrmse(t, p)
-        out[f"nrmse_{n}"] = value
-        out[f"accuracy_{n}"] = 1.0 - value
+        out[metric_key("nrmse", n)] = value
+        out[metric_key("accuracy", n)] = 1.0 - value
         fl = floors(t, train_mean, last_value)
-        out[f"floor_mean_accuracy_{n}"] = fl["mean"]
-        out[f"floor_last_value_accuracy_{n}"] = fl["last_value"]
-    if c.horizon >= 500:
-        inside = diverged and diverged_at < 500
-        out["js_500"] = JS_MAX if inside else js_distance(y_true[:500], y_pred[:500])
-        out["js_500_calibration"] = js_distance(y_true[:500], y_other[:500])
+        out[metric_key("floor_mean_accuracy", n)] = fl["mean"]
+        out[metric_key("floor_last_value_accuracy", n)] = fl["last_value"]
+    n = c.long_window
+    if c.horizon >= n:
+        inside = diverged and diverged_at < n
+        out[metric_key("js", n)] = JS_MAX if inside else js_distance(y_true[:n], y_pred[:n])
+        out[metric_key("js_calibration", n)] = js_distance(y_true[:n], y_other[:n])
     out["train_nrmse"] = nrmse(y_train_true, y_train_pred)
     out["train_accuracy"] = 1.0 - out["train_nrmse"]
     vpt = valid_prediction_time(y_true, y_pred, c.vpt_threshold)
     if diverged:
         vpt = min(vpt, diverged_at)
-    lyap = _lyapunov(c.tau)
+    lyap = c.series.lyapunov_exponent()
     out["valid_steps"] = vpt
     out["valid_lyapunov_times"] = vpt * lyap
     out["lyapunov_exponent"] = lyap
     return out
-
-
-_LYAPUNOV_CACHE: dict[int, float] = {}
-
-
-def _lyapunov(tau: int) -> float:
-    if tau not in _LYAPUNOV_CACHE:
-        _LYAPUNOV_CACHE[tau] = lyapunov_exponent(MackeyGlass(tau=tau))
-    return _LYAPUNOV_CACHE[tau]

@@ -2,7 +2,7 @@
 
 Nanowires are straight segments dropped in a square box; every crossing of two
 segments is a memristive junction (an edge), every wire a node. The generator follows
-the group's conventions (Kuncic group simulators; DESIGN section 4):
+the group's conventions (Kuncic group simulators):
 
 - wire lengths ~ Gamma with mean ``length_mean`` (um) and s.d. ``length_sd`` (um);
 - orientation ~ U[0, pi);
@@ -27,6 +27,8 @@ import scipy.sparse as sp
 import scipy.sparse.csgraph as csgraph
 from scipy import stats
 
+from ..errors import NwnbookError, check_int
+
 __all__ = [
     "PAPER_DEGREE_SD",
     "PAPER_EDGES",
@@ -35,6 +37,7 @@ __all__ = [
     "WireDrop",
     "drop_wires",
     "paper_network",
+    "read_network",
 ]
 
 PAPER_NODES = 500
@@ -42,7 +45,7 @@ PAPER_NODES = 500
 PAPER_EDGES = 9905
 """Edges (junctions) of the paper's network."""
 PAPER_DEGREE_SD = 19.0
-"""Degree standard deviation of the paper's network (``../shared/data``)."""
+"""Degree standard deviation of the paper's network (its published adjacency matrix)."""
 
 _PAPER_BOX_UM = 500.0
 _PAPER_CENTRE_SCALE_UM = 121.0
@@ -75,11 +78,11 @@ class WireDrop:
         for name in ("box_um", "length_mean", "length_sd", "centre_beta"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
-                raise ValueError(f"WireDrop.{name} must be a finite number > 0, got {value!r}")
+                raise NwnbookError(f"WireDrop.{name} must be a finite number > 0, got {value!r}")
         if self.centre_scale_um is not None and not (
             math.isfinite(self.centre_scale_um) and self.centre_scale_um > 0
         ):
-            raise ValueError(
+            raise NwnbookError(
                 f"WireDrop.centre_scale_um must be None or > 0, got {self.centre_scale_um!r}"
             )
 
@@ -98,14 +101,8 @@ class WireDrop:
         so the number of wires per unit area, and hence the mean degree, stays that of
         the 500-node paper network.
         """
-        _check_int("n_nodes", n_nodes, 2)
+        check_int("n_nodes", n_nodes, low=2)
         return cls(box_um=_PAPER_BOX_UM * math.sqrt(n_nodes / PAPER_NODES))
-
-
-def _check_int(name: str, value: object, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
-        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
-    return int(value)
 
 
 @dataclass(frozen=True, eq=False)
@@ -143,23 +140,23 @@ class NanowireNetwork:
     meta: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        n = _check_int("n_nodes", self.n_nodes, 2)
+        n = check_int("n_nodes", self.n_nodes, low=2)
         edges = np.asarray(self.edges)
         if edges.ndim != 2 or edges.shape[1] != 2 or edges.shape[0] == 0:
-            raise ValueError(f"edges must have shape (E, 2) with E >= 1, got {edges.shape}")
+            raise NwnbookError(f"edges must have shape (E, 2) with E >= 1, got {edges.shape}")
         if not np.issubdtype(edges.dtype, np.integer):
-            raise ValueError(f"edges must be integer node indices, got dtype {edges.dtype}")
+            raise NwnbookError(f"edges must be integer node indices, got dtype {edges.dtype}")
         if edges.min() < 0 or edges.max() >= n:
-            raise ValueError(f"edges must index nodes in [0, {n - 1}]")
+            raise NwnbookError(f"edges must index nodes in [0, {n - 1}]")
         if np.any(edges[:, 0] >= edges[:, 1]):
-            raise ValueError(
+            raise NwnbookError(
                 "edges must satisfy i < j (no self-loops); use from_edges to normalise"
             )
         if np.unique(edges, axis=0).shape[0] != edges.shape[0]:
-            raise ValueError("edges must not repeat a node pair")
+            raise NwnbookError("edges must not repeat a node pair")
         n_comp = csgraph.connected_components(self.adjacency_sparse(edges, n), directed=False)[0]
         if n_comp != 1:
-            raise ValueError(
+            raise NwnbookError(
                 f"the network must be one connected component, got {n_comp}; "
                 "use largest_component() first"
             )
@@ -188,12 +185,12 @@ class NanowireNetwork:
         """
         e = np.asarray(edges)
         if e.ndim != 2 or e.shape[1] != 2:
-            raise ValueError(f"edges must have shape (E, 2), got {e.shape}")
+            raise NwnbookError(f"edges must have shape (E, 2), got {e.shape}")
         if np.any(e[:, 0] == e[:, 1]):
-            raise ValueError("edges must not contain self-loops (i == j)")
+            raise NwnbookError("edges must not contain self-loops (i == j)")
         e = np.sort(e.astype(np.int64), axis=1)
         if np.unique(e, axis=0).shape[0] != e.shape[0]:
-            raise ValueError("edges must not repeat a node pair")
+            raise NwnbookError("edges must not repeat a node pair")
         e = e[np.lexsort((e[:, 1], e[:, 0]))]
         n = int(e.max()) + 1 if n_nodes is None else n_nodes
         return cls(n_nodes=n, edges=e, **kw)
@@ -209,13 +206,13 @@ class NanowireNetwork:
         """
         a = np.asarray(adjacency)
         if a.ndim != 2 or a.shape[0] != a.shape[1]:
-            raise ValueError(f"adjacency must be a square matrix, got shape {a.shape}")
+            raise NwnbookError(f"adjacency must be a square matrix, got shape {a.shape}")
         if not np.all(np.isfinite(a)):
-            raise ValueError("adjacency must be finite")
+            raise NwnbookError("adjacency must be finite")
         if not np.array_equal(a != 0, (a != 0).T):
-            raise ValueError("adjacency must be symmetric")
+            raise NwnbookError("adjacency must be symmetric")
         if np.any(np.diag(a) != 0):
-            raise ValueError("adjacency must have a zero diagonal (no self-loops)")
+            raise NwnbookError("adjacency must have a zero diagonal (no self-loops)")
         i, j = np.nonzero(np.triu(a != 0, k=1))
         kw.setdefault("source", "adjacency")
         return cls(n_nodes=a.shape[0], edges=np.column_stack([i, j]), **kw)
@@ -291,7 +288,7 @@ class NanowireNetwork:
         """Read a network written by :meth:`save`."""
         with np.load(Path(path), allow_pickle=False) as f:
             if "edges" not in f or "n_nodes" not in f:
-                raise ValueError(f"{path} is not an nwnbook network file (needs edges, n_nodes)")
+                raise NwnbookError(f"{path} is not an nwnbook network file (needs edges, n_nodes)")
             info = json.loads(str(f["info_json"])) if "info_json" in f else {}
             geometry = {k: f[k] for k in ("wire_centres", "wire_ends", "junction_xy") if k in f}
             return cls(
@@ -382,7 +379,7 @@ def _network_from_wires(
     biggest = np.argmax(np.bincount(labels))
     members = np.flatnonzero(labels == biggest)
     if len(members) < 2:
-        raise ValueError("the wire drop produced no junctions; use more wires or a smaller box")
+        raise NwnbookError("the wire drop produced no junctions; use more wires or a smaller box")
     new_index = -np.ones(n, dtype=np.int64)
     new_index[members] = np.arange(len(members))
     inside = (new_index[pairs[:, 0]] >= 0) & (new_index[pairs[:, 1]] >= 0)
@@ -414,8 +411,8 @@ def drop_wires(n_wires: int, seed: int, drop: WireDrop | None = None) -> Nanowir
     drop : WireDrop, optional
         Geometry; default :meth:`WireDrop.for_nodes` of ``n_wires``.
     """
-    _check_int("n_wires", n_wires, 2)
-    _check_int("seed", seed, 0)
+    check_int("n_wires", n_wires, low=2)
+    check_int("seed", seed, low=0)
     drop = drop or WireDrop.for_nodes(n_wires)
     rng = np.random.default_rng(seed)
     centres, angles, lengths = _draw_wires(n_wires, drop, rng)
@@ -462,7 +459,7 @@ def _grow_connected(
         kept_set.add(w)
         if size[w] == n_nodes:
             return centres, ends, np.array(kept)
-    raise ValueError(
+    raise NwnbookError(
         f"could not assemble {n_nodes} connected wires from a pool of {pool}; "
         "the drop is too sparse (raise the density or length_mean)"
     )
@@ -503,11 +500,11 @@ def paper_network(
     max_attempts : int
         Sub-seeds tried before giving up.
     """
-    _check_int("n_nodes", n_nodes, 10)
-    _check_int("seed", seed, 0)
-    _check_int("max_attempts", max_attempts, 1)
+    check_int("n_nodes", n_nodes, low=10)
+    check_int("seed", seed, low=0)
+    check_int("max_attempts", max_attempts, low=1)
     if not (0 < edge_tolerance < 1):
-        raise ValueError(f"edge_tolerance must lie in (0, 1), got {edge_tolerance!r}")
+        raise NwnbookError(f"edge_tolerance must lie in (0, 1), got {edge_tolerance!r}")
     drop = drop or WireDrop.for_nodes(n_nodes)
     if edge_target is None and n_nodes == PAPER_NODES:
         edge_target = PAPER_EDGES
@@ -524,7 +521,18 @@ def paper_network(
         net = _network_from_wires(centres, ends, kept, drop, seed, meta)
         if edge_target is None or abs(net.n_edges / edge_target - 1) <= edge_tolerance:
             return net
-    raise ValueError(
+    raise NwnbookError(
         f"no drop within {edge_tolerance:.0%} of {edge_target} edges in {max_attempts} "
         "attempts; check edge_target against the drop's density"
     )
+
+
+def read_network(path: str | Path) -> NanowireNetwork:
+    """A network from a file: ``.npy`` (a symmetric adjacency matrix) or ``.npz``
+    (written by :meth:`NanowireNetwork.save`)."""
+    path = Path(path)
+    if not path.exists():
+        raise NwnbookError(f"network file {path}: no such file")
+    if path.suffix == ".npy":
+        return NanowireNetwork.from_adjacency(np.load(path), source=f"adjacency:{path.name}")
+    return NanowireNetwork.load(path)

@@ -1,8 +1,9 @@
 """Hyperparameter tuning with Optuna (paper section 2.5), resumable and parallel.
 
-One seeded TPE study per (method, tau). The objective of a trial is the mean
-closed-loop accuracy over T = 100 on the profile's *tuning* realisations
-(:data:`nwnbook.profiles.TUNING_SEEDS`, never evaluated on); a diverged run counts as
+One seeded TPE study per case (method and series). The objective of a trial is the mean
+closed-loop accuracy over the score window (T = 100) on the profile's *tuning*
+realisations (:data:`nwnbook.pipeline.profiles.TUNING_SEEDS`, never evaluated on); a
+diverged run counts as
 accuracy -1, so the trial still completes. The first trial of a new study is the
 project defaults clipped into the space (:func:`start_params`); TPE takes over after
 it. A median pruner (after :data:`PRUNE_STARTUP` trials) stops a trial after one or two
@@ -22,7 +23,7 @@ Search spaces are data (:data:`SPACES`):
 ``smoke``
     Tiny ranges for tests.
 
-Storage: a journal file ``results/<profile>/optuna.journal`` by default, or any Optuna
+Storage: the profile's journal file (:attr:`ResultsLayout.journal`) by default, or any Optuna
 storage URL (``sqlite:///...``, ``postgresql://user@host/db``) so that workers on
 several machines join one study. A study runs until it holds the requested number of
 *finished* trials; rerunning the same command continues it, and trials that finished
@@ -42,14 +43,16 @@ from pathlib import Path
 
 import numpy as np
 
-from .experiment import METHODS, run_experiment
+from ..errors import NwnbookError, check_int
+from ..task import Case, metric_key, run_experiment
+from ..task.experiment import METHODS
+from .layout import ResultsLayout
 from .profiles import Profile, get_profile
 from .provenance import cpu_clock
 
 __all__ = [
     "SPACES",
     "Dimension",
-    "journal_path",
     "make_storage",
     "objective",
     "start_params",
@@ -70,7 +73,7 @@ class Dimension:
 
     def __post_init__(self) -> None:
         if not (self.low < self.high) or (self.log and self.low <= 0):
-            raise ValueError(
+            raise NwnbookError(
                 f"search dimension {self.name!r} must have low < high (and low > 0 when "
                 f"log), got [{self.low}, {self.high}]"
             )
@@ -130,46 +133,39 @@ SPACES: dict[str, dict[str, tuple[Dimension, ...]]] = {
 
 def _space(space: str, method: str) -> tuple[Dimension, ...]:
     if method not in METHODS:
-        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+        raise NwnbookError(f"method must be one of {METHODS}, got {method!r}")
     if space not in SPACES:
-        raise ValueError(f"space must be one of {', '.join(SPACES)}; got {space!r}")
+        raise NwnbookError(f"space must be one of {', '.join(SPACES)}; got {space!r}")
     dims = SPACES[space].get(method, ())
     if not dims:
-        raise ValueError(f"search space {space!r} is empty for method {method!r}")
+        raise NwnbookError(f"search space {space!r} is empty for method {method!r}")
     return dims
 
 
-def study_name(method: str, tau: int, space: str, profile: str) -> str:
+def study_name(case: Case, space: str, profile: str) -> str:
     """Default study name, e.g. ``vn-tau18-wide-quick``."""
-    return f"{method}-tau{tau}-{space}-{profile}"
+    return f"{case.slug}-{space}-{profile}"
 
 
-def journal_path(profile: Profile, results: str | Path = "results") -> Path:
-    """The default study storage of a profile: ``<results>/<profile>/optuna.journal``."""
-    return Path(results) / profile.name / "optuna.journal"
-
-
-def make_storage(storage: str | None, profile: Profile, results: str | Path = "results"):
-    """An Optuna storage: the journal file of the profile, or the given URL / file path."""
+def make_storage(storage: str | None, layout: ResultsLayout):
+    """An Optuna storage: the layout's journal file, or the given URL / journal file path."""
     import optuna
 
     if storage is None:
-        path = journal_path(profile, results)
+        path = layout.journal
     elif "://" in storage:
         try:
             return optuna.storages.RDBStorage(storage)
         except Exception as exc:  # sqlalchemy errors of every kind: bad URL, no server
-            raise ValueError(f"storage {storage!r} cannot be used: {exc}") from exc
+            raise NwnbookError(f"storage {storage!r} cannot be used: {exc}") from exc
     else:
         path = Path(storage)
     path.parent.mkdir(parents=True, exist_ok=True)
     return optuna.storages.JournalStorage(optuna.storages.journal.JournalFileBackend(str(path)))
 
 
-def objective(
-    method: str, tau: int, params: dict, profile: Profile, trial=None
-) -> tuple[float, dict]:
-    """Mean accuracy (T = 100) of ``params`` over the profile's tuning realisations.
+def objective(case: Case, params: dict, profile: Profile, trial=None) -> tuple[float, dict]:
+    """Mean accuracy over the score window of ``params`` on the profile's tuning realisations.
 
     With an Optuna ``trial``, the running mean is reported after each realisation but
     the last, and the trial is pruned (``optuna.TrialPruned``, after its partial results
@@ -177,12 +173,13 @@ def objective(
     """
     import optuna
 
-    config = profile.configure(method, tau, params, horizon=100)
+    config = profile.configure(case, params, horizon=100)
+    key = metric_key("accuracy", config.score_window)
     accs, diverged = [], 0
     seeds = profile.tuning_seeds
     for i, seed in enumerate(seeds):
         m = run_experiment(config.with_seed(seed)).metrics
-        accs.append(m["accuracy_100"])
+        accs.append(m[key])
         diverged += bool(m["diverged"])
         if trial is not None and i < len(seeds) - 1:
             trial.report(float(np.mean(accs)), step=i)
@@ -199,13 +196,13 @@ FINISHED = ("COMPLETE", "PRUNED")
 """Trial states that count towards a study's trial budget."""
 
 
-def start_params(method: str, tau: int, profile: Profile, space: str) -> dict:
+def start_params(case: Case, profile: Profile, space: str) -> dict:
     """The first trial of a new study: the profile's configuration of the project
-    defaults (:data:`nwnbook.experiment.DEFAULTS`), clipped into the search space, so that
+    defaults (:data:`nwnbook.task.paper.DEFAULTS`), clipped into the search space, so that
     a study never reports worse than the defaults on its own tuning realisations."""
-    base = profile.configure(method, tau)
+    base = profile.configure(case)
     out = {}
-    for d in _space(space, method):
+    for d in _space(space, case.method):
         value = min(max(getattr(base, d.name), d.low), d.high)
         out[d.name] = round(value) if d.integer else float(value)
     return out
@@ -217,23 +214,38 @@ def _states():
     return tuple(TrialState[s] for s in FINISHED)
 
 
-def _optimise(
-    method, tau, trials, quota, profile_name, storage, name, space, sampler_seed, progress, prune
-):
+@dataclass(frozen=True)
+class _StudyWork:
+    """One local worker's share of a study (picklable for spawned processes)."""
+
+    case: Case
+    trials: int
+    quota: int
+    profile: str
+    storage: str
+    name: str
+    space: str
+    sampler_seed: int
+    progress: bool
+    prune: bool
+    results: str
+
+
+def _optimise(work: _StudyWork) -> None:
     import optuna
     from threadpoolctl import threadpool_limits
 
-    profile = get_profile(profile_name)
-    dims = _space(space, method)
+    profile = get_profile(work.profile)
+    dims = _space(work.space, work.case.method)
     pruner = (
         optuna.pruners.MedianPruner(n_startup_trials=PRUNE_STARTUP)
-        if prune
+        if work.prune
         else optuna.pruners.NopPruner()
     )
     study = optuna.load_study(
-        study_name=name,
-        storage=make_storage(storage, profile),
-        sampler=optuna.samplers.TPESampler(seed=sampler_seed),
+        study_name=work.name,
+        storage=make_storage(work.storage, ResultsLayout(work.results, profile.name)),
+        sampler=optuna.samplers.TPESampler(seed=work.sampler_seed),
         pruner=pruner,
     )
 
@@ -241,25 +253,20 @@ def _optimise(
         params = {d.name: d.suggest(trial) for d in dims}
         t0 = time.perf_counter()
         try:
-            value, info = objective(method, tau, params, profile, trial=trial)
+            value, info = objective(work.case, params, profile, trial=trial)
         finally:
             trial.set_user_attr("wall_s", time.perf_counter() - t0)
         trial.set_user_attr("accuracies", info["accuracies"])
         trial.set_user_attr("diverged", info["diverged"])
         return value
 
-    stop = optuna.study.MaxTrialsCallback(trials, states=_states())
+    stop = optuna.study.MaxTrialsCallback(work.trials, states=_states())
     with threadpool_limits(1):
-        study.optimize(run, n_trials=quota, callbacks=[stop], show_progress_bar=progress)
-
-
-def _worker(args) -> None:
-    _optimise(*args)
+        study.optimize(run, n_trials=work.quota, callbacks=[stop], show_progress_bar=work.progress)
 
 
 def tune(
-    method: str,
-    tau: int,
+    case: Case,
     trials: int | None = None,
     profile: str = "quick",
     storage: str | None = None,
@@ -275,13 +282,15 @@ def tune(
 
     Parameters
     ----------
-    method, tau : str, int
+    case : Case
+        Method and series.
     trials : int, optional
         Finished trials wanted; default the profile's.
     profile : str
         ``smoke``, ``quick`` or ``paper`` (:mod:`nwnbook.profiles`).
     storage : str, optional
-        Optuna storage URL or journal file; default ``results/<profile>/optuna.journal``.
+        Optuna storage URL or journal file; default the profile's journal
+        (:attr:`ResultsLayout.journal`).
     name : str, optional
         Study name; default :func:`study_name`.
     space : str, optional
@@ -309,22 +318,20 @@ def tune(
 
     wall0, cpu0 = time.perf_counter(), cpu_clock()
     prof = get_profile(profile)
+    layout = ResultsLayout(results, prof.name)
     space = space or prof.space
-    _space(space, method)  # validate before any storage is touched
-    if tau not in (18, 21):
-        raise ValueError(f"tau must be 18 or 21, got {tau!r}")
-    trials = prof.trials if trials is None else trials
-    if trials < 1 or workers < 1:
-        raise ValueError(f"trials and workers must be >= 1, got {trials} and {workers}")
-    name = name or study_name(method, tau, space, prof.name)
+    _space(space, case.method)  # validate before any storage is touched
+    trials = check_int("trials", prof.trials if trials is None else trials, low=1)
+    workers = check_int("workers", workers, low=1)
+    name = name or study_name(case, space, prof.name)
     if storage is None:  # workers get the concrete journal path, whatever their cwd
-        storage = str(journal_path(prof, results))
-    store = make_storage(storage, prof)
+        storage = str(layout.journal)
+    store = make_storage(storage, layout)
     study = optuna.create_study(
         study_name=name, storage=store, direction="maximize", load_if_exists=True
     )
     if not study.get_trials(deepcopy=False):
-        study.enqueue_trial(start_params(method, tau, prof, space))
+        study.enqueue_trial(start_params(case, prof, space))
     done = len(study.get_trials(deepcopy=False, states=_states()))
     remaining = max(0, trials - done)
     # Each local worker gets its share of the remaining trials, so the study ends with
@@ -332,28 +339,28 @@ def tune(
     # The sampler seed is offset by the trials already done, so that a resumed study
     # does not replay the same proposals.
     quotas = [remaining // workers + (k < remaining % workers) for k in range(workers)]
-    args = [
-        (
-            method,
-            tau,
-            trials,
-            q,
-            profile,
-            storage,
-            name,
-            space,
-            seed + done + 1000 * k,
-            progress and k == 0,
-            prune,
+    shares = [
+        _StudyWork(
+            case=case,
+            trials=trials,
+            quota=q,
+            profile=prof.name,
+            storage=storage,
+            name=name,
+            space=space,
+            sampler_seed=seed + done + 1000 * k,
+            progress=progress and k == 0,
+            prune=prune,
+            results=str(results),
         )
         for k, q in enumerate(quotas)
         if q > 0
     ]
-    if len(args) == 1:
-        _worker(args[0])
-    elif args:
+    if len(shares) == 1:
+        _optimise(shares[0])
+    elif shares:
         ctx = mp.get_context("spawn")
-        procs = [ctx.Process(target=_worker, args=(a,)) for a in args]
+        procs = [ctx.Process(target=_optimise, args=(w,)) for w in shares]
         for p in procs:
             p.start()
         for p in procs:

@@ -1,7 +1,7 @@
 """Speed benchmark of the simulator against the published simulators' dense MNA solve.
 
 Measured, never asserted: ``nwnbook bench`` (or ``benchmarks/bench_simulator.py``) prints
-steps/s of :class:`nwnbook.simulate.Simulator` and of a plain reference loop (the full
+steps/s of :class:`nwnbook.model.simulate.Simulator` and of a plain reference loop (the full
 ``(N + K)`` MNA system with ``numpy.linalg.solve`` every step, conductance and state
 updates in NumPy, as in the group's code) in the same process with one BLAS thread,
 their ratio, and the largest relative difference of one-step node voltages computed
@@ -24,10 +24,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .circuit import choose_electrodes, solve_mna_dense
-from .junction import JunctionParams, conductance, update_state
-from .network import NanowireNetwork, paper_network
-from .simulate import Record, Simulator, SolverOptions
+from ..model import (
+    JunctionParams,
+    NanowireNetwork,
+    Record,
+    Simulator,
+    SolverOptions,
+    choose_electrodes,
+    conductance,
+    paper_network,
+    update_state,
+)
+from ..model.mna import solve_mna_dense
 
 __all__ = ["OperatingPoint", "bench_drive", "format_table", "reference_steps", "run_benchmark"]
 

@@ -3,10 +3,12 @@
 Each simulated step ``s`` of length ``dt`` (s) does, in this order (as the group's
 reference simulator does):
 
-1. ``g_s = g(lambda_s)`` (tunnelling conductance, :mod:`nwnbook.junction`);
-2. Kirchhoff solve of the node voltages ``V_s`` with the electrodes at the drive's
-   voltages (:mod:`nwnbook.circuit`);
-3. ``lambda_{s+1} = step(lambda_s, V_s[i] - V_s[j], dt)`` (paper Eq. 1).
+1. ``g_s = g(lambda_s)`` (tunnelling conductance :eq:`eq-conductance`,
+   :mod:`nwnbook.model.junction`);
+2. Kirchhoff solve :eq:`eq-kirchhoff` of the node voltages ``V_s`` with the electrodes
+   at the drive's voltages (:mod:`nwnbook.model.pcg`);
+3. ``lambda_{s+1} = step(lambda_s, V_s[i] - V_s[j], dt)`` (paper Eq. 1,
+   :eq:`eq-junction-state`).
 
 A drive row (one input value) is held for ``substeps`` simulated steps (virtual nodes
 sample those sub-steps). Only what is asked is recorded, so memory is O(recorded).
@@ -15,7 +17,7 @@ value and asks a feedback function for the next electrode voltages (it sees only
 recorded readout, never a true signal).
 
 The Kirchhoff solve is preconditioned conjugate gradients with a preconditioner built
-from ``L_ff`` at a recent set of conductances (:mod:`nwnbook.preconditioners`; by
+from ``L_ff`` at a recent set of conductances (:mod:`nwnbook.model.preconditioners`; by
 default a float32 Cholesky factor), refreshed by a rent-or-buy rule on the iteration
 counts (``SolverOptions.refactor_cost``): most steps cost a few sparse mat-vecs and
 triangular solves. ``g`` is re-evaluated only for junctions whose state changed.
@@ -23,21 +25,38 @@ triangular solves. ``g`` is re-evaluated only for junctions whose state changed.
 Measured cost model at 500 nodes with switching activity (``chol32``): ~60 us for the
 residual and first preconditioner application, ~50 us for the junction updates, ~53 us
 per CG iteration (3-5 per step) and ~1 ms per refresh (every ~20 steps).
+
+Examples
+--------
+>>> import numpy as np
+>>> from nwnbook.model import choose_electrodes, paper_network
+>>> net = paper_network(seed=0, n_nodes=40)
+>>> inputs, ground = choose_electrodes(net.n_nodes, 4, seed=0)
+>>> sim = Simulator(net, inputs, ground, dt=0.05)
+>>> run = sim.run(np.full((10, 4), 0.5), record=Record(nodes="all", conductance=True))
+>>> run.node_voltages.shape, run.conductance.shape == (10, net.n_edges)
+((10, 40), True)
 """
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
+from typing import NamedTuple
 
 import numba
 import numpy as np
 
+from ..errors import NwnbookError, check_int, check_real
 from . import preconditioners
-from .circuit import check_electrodes, pcg_solve
-from .junction import JunctionParams, g_scalar, pack_constants, step_scalar
+from .electrodes import check_electrodes
+from .junction import JunctionParams, g_scalar, step_scalar
+from .laplacian import wiring
 from .network import NanowireNetwork
+from .pcg import pcg_solve
 
 __all__ = ["Record", "SimulationResult", "Simulator", "SolverOptions", "default_drive", "simulate"]
 
@@ -100,28 +119,20 @@ class SolverOptions:
 
     def __post_init__(self) -> None:
         if self.preconditioner not in ("auto", *_REFRESH_FACTOR):
-            raise ValueError(
+            raise NwnbookError(
                 "SolverOptions.preconditioner must be one of auto, "
                 + ", ".join(_REFRESH_FACTOR)
                 + "; "
                 f"got {self.preconditioner!r}"
             )
-        if not (0 < self.vtol < 1e-3):
-            raise ValueError(f"SolverOptions.vtol must lie in (0, 1e-3), got {self.vtol!r}")
-        if self.refactor_cost is not None and not (self.refactor_cost >= 1):
-            raise ValueError(
-                f"SolverOptions.refactor_cost must be None or >= 1, got {self.refactor_cost!r}"
-            )
-        if self.max_iter < 1:
-            raise ValueError(f"SolverOptions.max_iter must be >= 1, got {self.max_iter!r}")
-        if not (1 <= self.lowrank_max <= 1024):
-            raise ValueError(
-                f"SolverOptions.lowrank_max must lie in [1, 1024], got {self.lowrank_max!r}"
-            )
-        if not (0 < self.lowrank_tol < 1):
-            raise ValueError(
-                f"SolverOptions.lowrank_tol must lie in (0, 1), got {self.lowrank_tol!r}"
-            )
+        check_real("SolverOptions.vtol", self.vtol, 0, 1e-3, low_open=True, high_open=True)
+        if self.refactor_cost is not None:
+            check_real("SolverOptions.refactor_cost (None or)", self.refactor_cost, low=1)
+        check_int("SolverOptions.max_iter", self.max_iter, low=1)
+        check_int("SolverOptions.lowrank_max", self.lowrank_max, 1, 1024)
+        check_real(
+            "SolverOptions.lowrank_tol", self.lowrank_tol, 0, 1, low_open=True, high_open=True
+        )
 
     def refresh_cost(self, n_free: int) -> float:
         """The refresh cost (PCG iterations) used for ``n_free`` free nodes."""
@@ -162,7 +173,7 @@ class Record:
 
 @dataclass
 class SimulationResult:
-    """Recorded output of a run (rows = simulated steps).
+    """Recorded output of a run (rows = simulated steps), with what is needed to re-check it.
 
     Attributes
     ----------
@@ -174,11 +185,17 @@ class SimulationResult:
     electrode_voltages : numpy.ndarray, shape (S, K)
         Input electrode voltages (V) of each step.
     conductance, junction_state : numpy.ndarray, shape (S, E) or (0, E)
+        Conductances ``g_s`` (S) used to solve step ``s``; states ``lambda_{s+1}`` (V s).
     network_conductance : numpy.ndarray, shape (S,) or (0,)
+        Two-terminal conductance (S), inputs tied together against the ground.
     iterations : numpy.ndarray, shape (S,)
         PCG iterations of the main solve of each step.
     refactors : int
-        Preconditioner refreshes during the run.
+        Preconditioner refreshes of the simulator so far.
+    edges : numpy.ndarray, shape (E, 2)
+        The network's junctions.
+    inputs, ground : numpy.ndarray
+        Input electrodes (K,) and grounded nodes.
     """
 
     dt: float
@@ -189,12 +206,72 @@ class SimulationResult:
     junction_state: np.ndarray
     network_conductance: np.ndarray
     iterations: np.ndarray
-    refactors: int = 0
+    refactors: int
+    edges: np.ndarray
+    inputs: np.ndarray
+    ground: np.ndarray
+
+    _ARRAYS = (
+        "recorded_nodes",
+        "node_voltages",
+        "electrode_voltages",
+        "conductance",
+        "junction_state",
+        "network_conductance",
+        "iterations",
+        "edges",
+        "inputs",
+        "ground",
+    )
 
     @property
     def time(self) -> np.ndarray:
         """Time (s) at the start of each recorded step, shape (S,)."""
         return self.dt * np.arange(self.iterations.shape[0])
+
+    @property
+    def electrodes(self) -> np.ndarray:
+        """Inputs then grounds, shape (K + n_ground,)."""
+        return np.concatenate([self.inputs, self.ground])
+
+    def save(self, path: str | Path, provenance: dict | None = None) -> Path:
+        """Write the run to ``path`` (.npz): every array, ``dt``, ``refactors``,
+        ``electrodes`` and ``params_json`` (the provenance record, JSON).
+
+        The file alone is enough to re-check Kirchhoff's law at every recorded step
+        (:func:`nwnbook.model.laplacian.kcl_residual` with ``conductance`` and ``edges``).
+        """
+        path = Path(path)
+        np.savez_compressed(
+            path,
+            **{name: getattr(self, name) for name in self._ARRAYS},
+            electrodes=self.electrodes,
+            dt=np.array(self.dt),
+            refactors=np.array(self.refactors),
+            params_json=np.array(json.dumps(provenance or {})),
+        )
+        return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
+
+    @classmethod
+    def load(cls, path: str | Path) -> tuple[SimulationResult, dict]:
+        """Read a run written by :meth:`save`: the result and its provenance record."""
+        path = Path(path)
+        if not path.exists():
+            raise NwnbookError(f"{path}: no such simulation file")
+        try:
+            with np.load(path, allow_pickle=False) as f:
+                missing = [k for k in (*cls._ARRAYS, "dt", "params_json") if k not in f]
+                if missing:
+                    raise NwnbookError(
+                        f"{path} is not an nwnbook simulation file (missing {', '.join(missing)})"
+                    )
+                arrays = {name: f[name] for name in cls._ARRAYS}
+                result = cls(dt=float(f["dt"]), refactors=int(f.get("refactors", 0)), **arrays)
+                return result, json.loads(str(f["params_json"]))
+        except (OSError, ValueError) as exc:
+            if isinstance(exc, NwnbookError):
+                raise
+            raise NwnbookError(f"{path} cannot be read as a simulation file: {exc}") from exc
 
 
 def default_drive(
@@ -214,12 +291,6 @@ def default_drive(
     phase = rng.uniform(0.0, 2 * math.pi, size=n_inputs)
     t = dt * np.arange(n_steps)[:, None]
     return amplitude * np.sin(2 * math.pi * freq * t + phase)
-
-
-def _check_dt(dt: float) -> float:
-    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
-        raise ValueError(f"dt must be a finite number of seconds > 0, got {dt!r}")
-    return float(dt)
 
 
 class Simulator:
@@ -253,19 +324,12 @@ class Simulator:
         self.network = network
         self.params = params or JunctionParams()
         self.solver = solver or SolverOptions()
-        self.dt = _check_dt(dt)
+        self.dt = check_real("dt", dt, low=0, low_open=True, unit="s")
         self.inputs, self.ground = check_electrodes(network.n_nodes, inputs, ground)
-        n = network.n_nodes
         self.electrodes = np.concatenate([self.inputs, self.ground])
-        is_free = np.ones(n, dtype=bool)
-        is_free[self.electrodes] = False
-        self.free = np.flatnonzero(is_free)
-        pos = -np.ones(n, dtype=np.int64)
-        pos[self.free] = np.arange(self.free.size)
-        self._ea = np.ascontiguousarray(network.edges[:, 0])
-        self._eb = np.ascontiguousarray(network.edges[:, 1])
-        self._fa, self._fb = pos[self._ea], pos[self._eb]
-        self._par = pack_constants(self.params)
+        self.wiring = wiring(network.edges, network.n_nodes, self.inputs, self.ground)
+        self.free = self.wiring.free
+        self._par = self.params.constants()
         self.mode = self.solver.resolve(self.free.size)
         e = network.n_edges
         if lambda0 is None:
@@ -273,15 +337,15 @@ class Simulator:
         else:
             lam = np.array(lambda0, dtype=np.float64)
             if lam.shape != (e,) or not np.all(np.isfinite(lam)):
-                raise ValueError(f"lambda0 must be a finite array of shape ({e},)")
+                raise NwnbookError(f"lambda0 must be a finite array of shape ({e},)")
             self.lam = np.clip(lam, -self.params.lambda_max, self.params.lambda_max)
         self.g = _conductances(self.lam, self._par)
-        self.v = np.zeros(n)
-        self.v_probe = np.zeros(n)
+        self.v = np.zeros(network.n_nodes)
+        self.v_probe = np.zeros(network.n_nodes)
         self._work = np.zeros((6, self.free.size))
         self._refresh_cost = self.solver.refresh_cost(self.free.size)
         self._excess = np.zeros(2)
-        self._pc: tuple | None = None
+        self._pc: NamedTuple | None = None
         self.refactors = 0
         self.steps_done = 0
 
@@ -375,7 +439,7 @@ class Simulator:
                 readout = rec.node_voltages[rec.row - substeps : rec.row]
                 nxt = np.asarray(feedback(k, readout), dtype=np.float64)
                 if nxt.shape != (self.inputs.size,) or not np.all(np.isfinite(nxt)):
-                    raise ValueError(
+                    raise NwnbookError(
                         f"feedback must return {self.inputs.size} finite voltages; at input "
                         f"value {k} it returned shape {nxt.shape}: {nxt.ravel()[:5]}"
                     )
@@ -387,10 +451,10 @@ class Simulator:
         d = np.asarray(drive, dtype=np.float64)
         k = self.inputs.size
         if d.ndim != 2 or d.shape[1] != k or d.shape[0] == 0:
-            raise ValueError(f"drive must have shape (steps, {k}) for {k} inputs, got {d.shape}")
+            raise NwnbookError(f"drive must have shape (steps, {k}) for {k} inputs, got {d.shape}")
         if not np.all(np.isfinite(d)):
             bad = np.argwhere(~np.isfinite(d))[0]
-            raise ValueError(f"drive must be finite; found {d[tuple(bad)]} at step {bad[0]}")
+            raise NwnbookError(f"drive must be finite; found {d[tuple(bad)]} at step {bad[0]}")
         return np.ascontiguousarray(d)
 
     def _advance(self, drive: np.ndarray, substeps: int, rec: _Recorder) -> None:
@@ -399,39 +463,27 @@ class Simulator:
         stuck_at = -1
         if self._pc is None:
             self._refresh_preconditioner()
+        state = LoopState(self.v, self.v_probe, self.lam, self.g, self._excess, self._work)
+        settings = LoopSettings(
+            dt=self.dt,
+            vtol=self.solver.vtol,
+            max_iter=self.solver.max_iter,
+            refresh_cost=float(self._refresh_cost),
+            refreshable=self.mode != "jacobi",
+            want_probe=rec.want_probe,
+        )
         while s < total:
             done, status = _run_steps(
                 drive,
                 substeps,
                 s,
-                self.dt,
-                self._par,
-                self.v,
-                self.v_probe,
-                self.lam,
-                self.g,
-                self._ea,
-                self._eb,
-                self._fa,
-                self._fb,
-                self.free,
-                self.inputs,
-                self.ground,
-                self._pc,
-                self.mode != "jacobi",
-                self.solver.vtol,
-                self.solver.max_iter,
-                self._refresh_cost,
-                self._excess,
-                self._work,
                 rec.row,
-                rec.nodes,
-                rec.node_voltages,
-                rec.conductance,
-                rec.junction_state,
-                rec.network_conductance,
-                rec.iterations,
-                rec.want_probe,
+                self._par,
+                self.wiring,
+                state,
+                settings,
+                self._pc,
+                rec.arrays,
             )
             rec.row += done - s
             self.steps_done += done - s
@@ -446,15 +498,70 @@ class Simulator:
                 self._refresh_preconditioner()
 
 
+class LoopState(NamedTuple):
+    """The simulator's mutable arrays as the compiled loop updates them.
+
+    Attributes
+    ----------
+    v, v_probe : numpy.ndarray, shape (N,)
+        Node voltages (V) of the last solve and of the network-conductance probe.
+    lam, g : numpy.ndarray, shape (E,)
+        Junction states (V s) and conductances (S).
+    excess : numpy.ndarray, shape (2,)
+        Since the last refresh: PCG iterations beyond two per solve; junctions moved.
+    work : numpy.ndarray, shape (6, n_f)
+        PCG scratch.
+    """
+
+    v: np.ndarray
+    v_probe: np.ndarray
+    lam: np.ndarray
+    g: np.ndarray
+    excess: np.ndarray
+    work: np.ndarray
+
+
+class LoopSettings(NamedTuple):
+    """Scalars of the compiled loop (from :class:`SolverOptions` and the record)."""
+
+    dt: float
+    """Simulated time step (s)."""
+    vtol: float
+    """Relative voltage tolerance of the solve."""
+    max_iter: int
+    """PCG iteration cap."""
+    refresh_cost: float
+    """Refresh cost in PCG iterations."""
+    refreshable: bool
+    """Whether the preconditioner is refreshed (not for Jacobi)."""
+    want_probe: bool
+    """Solve for the network conductance too."""
+
+
+class RecordArrays(NamedTuple):
+    """Preallocated record arrays the compiled loop writes row by row."""
+
+    nodes: np.ndarray
+    """(R,) recorded node indices."""
+    node_voltages: np.ndarray
+    """(S, R) V."""
+    conductance: np.ndarray
+    """(S, E) or (0, E) S."""
+    junction_state: np.ndarray
+    """(S, E) or (0, E) V s."""
+    network_conductance: np.ndarray
+    """(S,) or (0,) S."""
+    iterations: np.ndarray
+    """(S,) PCG iterations."""
+
+
 _V_FLOOR = 1e-6  # V: smallest voltage scale of the solver tolerance
 _DONE, _REFRESH, _NOT_CONVERGED = 0, 1, 2
 """Status codes of the compiled loop: finished; refresh the preconditioner; not converged."""
 
 
 def _check_substeps(n: int, name: str = "substeps") -> int:
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise ValueError(f"{name} must be an integer >= 1, got {n!r}")
-    return int(n)
+    return check_int(name, n, low=1)
 
 
 def _progress(total: int, enabled: bool):
@@ -472,14 +579,14 @@ class _Recorder:
             nodes = np.zeros(0, dtype=np.int64)
         elif isinstance(record.nodes, str):
             if record.nodes != "all":
-                raise ValueError(
+                raise NwnbookError(
                     f"Record.nodes must be 'all', None or node indices, got {record.nodes!r}"
                 )
             nodes = np.arange(n, dtype=np.int64)
         else:
             nodes = np.asarray(record.nodes, dtype=np.int64)
             if nodes.ndim != 1 or (nodes.size and (nodes.min() < 0 or nodes.max() >= n)):
-                raise ValueError(f"Record.nodes must be node indices in [0, {n - 1}]")
+                raise NwnbookError(f"Record.nodes must be node indices in [0, {n - 1}]")
         self.sim = sim
         self.nodes = nodes
         self.row = 0
@@ -489,6 +596,14 @@ class _Recorder:
         self.network_conductance = np.zeros(rows if record.network_conductance else 0)
         self.want_probe = bool(record.network_conductance)
         self.iterations = np.zeros(rows, dtype=np.int64)
+        self.arrays = RecordArrays(
+            self.nodes,
+            self.node_voltages,
+            self.conductance,
+            self.junction_state,
+            self.network_conductance,
+            self.iterations,
+        )
 
     def result(self, drive: np.ndarray, substeps: int) -> SimulationResult:
         return SimulationResult(
@@ -501,6 +616,9 @@ class _Recorder:
             network_conductance=self.network_conductance,
             iterations=self.iterations,
             refactors=self.sim.refactors,
+            edges=self.sim.network.edges,
+            inputs=self.sim.inputs,
+            ground=self.sim.ground,
         )
 
 
@@ -513,47 +631,20 @@ def _conductances(lam, par):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True)
-def _run_steps(
-    drive,
-    substeps,
-    s0,
-    dt,
-    par,
-    v,
-    v_probe,
-    lam,
-    g,
-    ea,
-    eb,
-    fa,
-    fb,
-    free_idx,
-    inputs,
-    ground,
-    pc,
-    refreshable,
-    vtol,
-    max_iter,
-    refresh_cost,
-    excess,
-    work,
-    row0,
-    rec_nodes,
-    rec_v,
-    rec_g,
-    rec_lam,
-    rec_gnet,
-    rec_iter,
-    want_probe,
-):  # pragma: no cover - compiled
+def _run_steps(drive, substeps, s0, row0, par, w, st, opt, pc, rec):  # pragma: no cover
     """Simulated steps ``s0 ..`` of ``drive`` (held ``substeps`` each); returns (next step, status).
 
+    ``par`` are the junction constants, ``w`` the :class:`~nwnbook.model.laplacian.Wiring`,
+    ``st`` the :class:`LoopState`, ``opt`` the :class:`LoopSettings`, ``pc`` the
+    preconditioner state and ``rec`` the :class:`RecordArrays` (rows from ``row0``).
     Stops early with status 1 when the preconditioner asks for a refresh before a step
-    (:func:`nwnbook.preconditioners.prepare`) or once the iterations beyond two per
+    (:func:`nwnbook.model.preconditioners.prepare`) or once the iterations beyond two per
     step, summed in ``excess[0]`` since the last refresh, or the junctions moved by more
     than ``_MOVED_REL``, summed in ``excess[1]``, reach ``refresh_cost``; and
     with status 2, before touching the state, when a solve hits ``max_iter``.
     """
+    v, v_probe, lam, g, excess, work = st.v, st.v_probe, st.lam, st.g, st.excess, st.work
+    ea, eb, inputs, ground = w.ea, w.eb, w.inputs, w.ground
     total = drive.shape[0] * substeps
     n_in = inputs.size
     for s in range(s0, total):
@@ -571,17 +662,17 @@ def _run_steps(
                 scale = abs(volts[k])
         for k in range(ground.size):
             v[ground[k]] = 0.0
-        if preconditioners.prepare(pc, g, fa, fb) != 0:
+        if preconditioners.prepare(pc, g, w.fa, w.fb) != 0:
             return s, _REFRESH
-        its = pcg_solve(v, g, ea, eb, fa, fb, free_idx, pc, vtol * scale, max_iter, work)
+        its = pcg_solve(v, g, w, pc, opt.vtol * scale, opt.max_iter, work)
         if its < 0:
             return s, _NOT_CONVERGED
-        if want_probe:
+        if opt.want_probe:
             for k in range(n_in):
                 v_probe[inputs[k]] = 1.0
             for k in range(ground.size):
                 v_probe[ground[k]] = 0.0
-            pits = pcg_solve(v_probe, g, ea, eb, fa, fb, free_idx, pc, vtol, max_iter, work)
+            pits = pcg_solve(v_probe, g, w, pc, opt.vtol, opt.max_iter, work)
             if pits < 0:
                 return s, _NOT_CONVERGED
             current = 0.0
@@ -589,29 +680,29 @@ def _run_steps(
                 current += (
                     g[k] * (v_probe[ea[k]] - v_probe[eb[k]]) * _ground_sign(ea[k], eb[k], ground)
                 )
-            rec_gnet[row] = current
-        rec_iter[row] = its
-        for k in range(rec_nodes.size):
-            rec_v[row, k] = v[rec_nodes[k]]
-        if rec_g.shape[0] > 0:
-            rec_g[row, :] = g
+            rec.network_conductance[row] = current
+        rec.iterations[row] = its
+        for k in range(rec.nodes.size):
+            rec.node_voltages[row, k] = v[rec.nodes[k]]
+        if rec.conductance.shape[0] > 0:
+            rec.conductance[row, :] = g
         moved = 0
         for k in range(g.size):
             old = lam[k]
-            new = step_scalar(old, v[ea[k]] - v[eb[k]], dt, par)
+            new = step_scalar(old, v[ea[k]] - v[eb[k]], opt.dt, par)
             if new != old:
                 lam[k] = new
                 gk = g_scalar(new, par)
                 if abs(gk - g[k]) > _MOVED_REL * g[k]:
                     moved += 1
                 g[k] = gk
-        if rec_lam.shape[0] > 0:
-            rec_lam[row, :] = lam
-        if refreshable:
+        if rec.junction_state.shape[0] > 0:
+            rec.junction_state[row, :] = lam
+        if opt.refreshable:
             if its > 2:
                 excess[0] += its - 2
             excess[1] += moved
-            if excess[0] >= refresh_cost or excess[1] >= refresh_cost:
+            if excess[0] >= opt.refresh_cost or excess[1] >= opt.refresh_cost:
                 return s + 1, _REFRESH
     return total, _DONE
 

@@ -1,0 +1,90 @@
+"""Where results live: every path under ``<results>/<profile>/`` in one place.
+
+=====================================  ===============================================
+path                                   content
+=====================================  ===============================================
+``optuna.journal``                     the profile's Optuna studies (default storage)
+``evaluation/<name>.json``             an evaluation (:class:`~.records.Evaluation`)
+``evaluation/runs/<group>/<run>.npz``  one run's trajectories and record
+``table-<case>-<source>.{md,csv,json}``  one case's table (``nwnbook evaluate``)
+``table1.{md,csv,json}``               Table 1 of the four cases (``nwnbook reproduce``)
+``reproduce.json``                     cost and history of ``nwnbook reproduce``
+=====================================  ===============================================
+
+Examples
+--------
+>>> from nwnbook.task import Case
+>>> layout = ResultsLayout("results", "quick")
+>>> layout.evaluation(evaluation_name(Case("vn", 18), "best")).as_posix()
+'results/quick/evaluation/vn-tau18-best.json'
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..task import Case, ExperimentConfig
+
+__all__ = ["ResultsLayout", "evaluation_name", "run_file"]
+
+
+def evaluation_name(case: Case, source: str) -> str:
+    """The name of a case's evaluation with hyperparameters from ``source``."""
+    return f"{case.slug}-{source}"
+
+
+def run_file(config: ExperimentConfig) -> str:
+    """File name of a saved run: ``<method>-<series slug>-seed<network_seed>.npz``."""
+    return f"{config.method}-{config.series.slug}-seed{config.network_seed}.npz"
+
+
+@dataclass(frozen=True)
+class ResultsLayout:
+    """The files of one profile under a results root.
+
+    Parameters
+    ----------
+    root : path
+        The results root (``results/`` by default; ``$NWNBOOK_RESULTS`` in the book).
+    profile : str
+        The profile's name (``smoke``, ``quick``, ``paper``).
+    """
+
+    root: Path | str
+    profile: str
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "root", Path(self.root))
+
+    @property
+    def base(self) -> Path:
+        """``<root>/<profile>``."""
+        return self.root / self.profile
+
+    @property
+    def journal(self) -> Path:
+        """The default Optuna storage of the profile."""
+        return self.base / "optuna.journal"
+
+    def evaluation(self, name: str) -> Path:
+        """The JSON file of evaluation ``name``."""
+        return self.base / "evaluation" / f"{name}.json"
+
+    def runs(self, group: str) -> Path:
+        """The folder of the saved runs of ``group`` (a hyperparameter source or a study)."""
+        return self.base / "evaluation" / "runs" / group
+
+    def case_table(self, case: Case, source: str) -> Path:
+        """Stem of one case's table (``.md``, ``.csv``, ``.json``)."""
+        return self.base / f"table-{evaluation_name(case, source)}"
+
+    @property
+    def table1(self) -> Path:
+        """Stem of Table 1 (``.md``, ``.csv``, ``.json``)."""
+        return self.base / "table1"
+
+    @property
+    def reproduce_log(self) -> Path:
+        """The cost and history of ``nwnbook reproduce``."""
+        return self.base / "reproduce.json"

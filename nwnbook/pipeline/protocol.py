@@ -1,0 +1,306 @@
+"""The paper's evaluation protocol: tune, evaluate on fresh realisations, tabulate.
+
+One case (method and series) goes through
+
+1. :func:`nwnbook.pipeline.tuning.tune` on the profile's tuning realisations (seeds 0-99),
+2. :func:`evaluate`: the chosen hyperparameters on ``profile.n_eval_seeds`` fresh
+   realisations (seeds 1000 and up: new network, electrodes and input weights), with
+   the long horizon (T = 500) in the same runs,
+3. :mod:`nwnbook.pipeline.tables`: Table 1 in the paper's format and the long-horizon
+   metrics beside the paper's values.
+
+:func:`reproduce` does the paper's four cases into ``<results>/<profile>/``
+(:class:`~nwnbook.pipeline.layout.ResultsLayout`). Every step is idempotent: a study
+holding its trials is not rerun, and an evaluation whose file holds the same run
+configurations is read back instead of recomputed (:func:`run_cached`).
+
+Hyperparameter sources (:data:`SOURCES`): ``best`` (the study's best trial), ``default``
+(:data:`nwnbook.task.paper.DEFAULTS`, chosen by hand on exploration seeds) and
+``paper`` (:data:`nwnbook.task.paper.PAPER_PRESETS`, section 2.5).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from pathlib import Path
+
+from ..errors import NwnbookError
+from ..task import CASES, Case, ExperimentConfig
+from .layout import ResultsLayout, evaluation_name
+from .profiles import get_profile
+from .provenance import cpu_clock, provenance
+from .records import EVALUATION_FORMAT, Evaluation, Summary
+from .runs import EVALUATION_SEEDS, run_many
+from .tables import write_tables
+
+__all__ = [
+    "SOURCES",
+    "evaluate",
+    "load_evaluation",
+    "reproduce",
+    "resolve_params",
+    "run_cached",
+]
+
+SOURCES = ("best", "default", "paper")
+
+
+def resolve_params(
+    case: Case,
+    profile: str,
+    source: str = "best",
+    storage: str | None = None,
+    study: str | None = None,
+    space: str | None = None,
+    results: str | Path = "results",
+) -> tuple[dict, str, dict]:
+    """The hyperparameters to evaluate, the preset they override, and where they came from.
+
+    Returns
+    -------
+    params : dict
+        Overrides of the base preset (empty for ``default`` and ``paper``).
+    base : str
+        ``"default"`` or ``"paper"`` (:func:`nwnbook.task.preset`).
+    origin : dict
+        ``source`` and, for ``best``, the study, storage, trial count and best value.
+    """
+    if source in ("default", "paper"):
+        return {}, source, {"source": source}
+    if source != "best":
+        raise NwnbookError(f"source must be one of {', '.join(SOURCES)}; got {source!r}")
+    import optuna
+    from optuna.trial import TrialState
+
+    from .tuning import make_storage, study_name
+
+    prof = get_profile(profile)
+    layout = ResultsLayout(results, prof.name)
+    name = study or study_name(case, space or prof.space, prof.name)
+    storage = storage or str(layout.journal)
+    try:
+        st = optuna.load_study(study_name=name, storage=make_storage(storage, layout))
+    except KeyError:
+        tau = f" --tau {case.tau}" if case.tau is not None else ""
+        raise NwnbookError(
+            f"no study {name!r} in {storage}: run `nwnbook tune --method {case.method}{tau} "
+            f"--profile {prof.name}` first, or evaluate --params default"
+        ) from None
+    complete = st.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    if not complete:
+        raise NwnbookError(f"study {name!r} in {storage} has no finished trial yet")
+    best = st.best_trial
+    origin = {
+        "source": "best",
+        "study": name,
+        "storage": storage,
+        "finished_trials": len(complete),
+        "best_trial": best.number,
+        "best_tuning_accuracy": best.value,
+    }
+    return dict(best.params), "default", origin
+
+
+def run_cached(
+    name: str,
+    case: Case,
+    configs: list[ExperimentConfig],
+    layout: ResultsLayout,
+    source: str,
+    origin: dict | None = None,
+    params: dict | None = None,
+    base: str = "default",
+    workers: int | None = None,
+    progress: bool = True,
+    force: bool = False,
+) -> Evaluation:
+    """Run ``configs`` and save them as evaluation ``name``, or read it back.
+
+    An existing file is reused when it has this :data:`EVALUATION_FORMAT` and exactly
+    these run configurations (unless ``force``). Trajectories are saved under
+    ``layout.runs(source)``.
+    """
+    path = layout.evaluation(name)
+    wanted = [c.to_dict() for c in configs]
+    if path.exists() and not force:
+        try:
+            cached = json.loads(path.read_text())
+        except json.JSONDecodeError:
+            cached = {}
+        if cached.get("format") == EVALUATION_FORMAT and cached.get("configs") == wanted:
+            return Evaluation.from_json(cached, reused=True)
+    wall0, cpu0 = time.perf_counter(), cpu_clock()
+    records = run_many(configs, workers=workers, progress=progress, save_dir=layout.runs(source))
+    wall, cpu = time.perf_counter() - wall0, cpu_clock() - cpu0
+    ev = Evaluation(
+        name=name,
+        case=case,
+        source=source,
+        origin=origin or {"source": source},
+        params=params or {},
+        base_preset=base,
+        profile=layout.profile,
+        seeds=[c.network_seed for c in configs],
+        records=records,
+        summary=Summary.of(records),
+        provenance=provenance(
+            {"evaluation": name, "source": source, "profile": layout.profile},
+            wall_s=wall,
+            cpu_s=cpu,
+            run_cpu_s_total=float(sum(r.cpu_s for r in records)),
+        ),
+        reused=False,
+    )
+    ev.save(path)
+    return ev
+
+
+def evaluate(
+    case: Case,
+    profile: str = "quick",
+    source: str = "best",
+    storage: str | None = None,
+    study: str | None = None,
+    space: str | None = None,
+    workers: int | None = None,
+    results: str | Path = "results",
+    progress: bool = True,
+    force: bool = False,
+) -> Evaluation:
+    """Evaluate one case on the profile's fresh evaluation realisations (T = 500 runs).
+
+    Writes ``evaluation/<case>-<source>.json`` under the profile's results and each
+    run's trajectories under ``runs/<source>/`` (:class:`ResultsLayout`); a file with the
+    same run configurations is read back unless ``force``.
+    """
+    prof = get_profile(profile)
+    params, base, origin = resolve_params(case, profile, source, storage, study, space, results)
+    seeds = EVALUATION_SEEDS[: prof.n_eval_seeds]
+    configs = [prof.configure(case, params, horizon=500, base=base).with_seed(s) for s in seeds]
+    return run_cached(
+        evaluation_name(case, source),
+        case,
+        configs,
+        ResultsLayout(results, prof.name),
+        source,
+        origin=origin,
+        params=params,
+        base=base,
+        workers=workers,
+        progress=progress,
+        force=force,
+    )
+
+
+def load_evaluation(
+    case: Case, profile: str, source: str = "best", results: str | Path = "results"
+) -> Evaluation:
+    """Read an evaluation written by :func:`evaluate` (a clear error when it is missing)."""
+    path = ResultsLayout(results, get_profile(profile).name).evaluation(
+        evaluation_name(case, source)
+    )
+    if not path.exists():
+        tau = f" --tau {case.tau}" if case.tau is not None else ""
+        raise NwnbookError(
+            f"no evaluation at {path}: run `nwnbook evaluate --method {case.method}{tau} "
+            f"--profile {profile} --params {source}` (or `nwnbook reproduce`) first"
+        )
+    return Evaluation.load(path)
+
+
+def reproduce(
+    profile: str = "quick",
+    workers: int | None = None,
+    storage: str | None = None,
+    results: str | Path = "results",
+    sources: tuple[str, ...] = ("best", "default"),
+    progress: bool = True,
+) -> dict:
+    """Tune, evaluate and tabulate the paper's four cases into ``<results>/<profile>/``.
+
+    Idempotent: finished studies and evaluations are reused. Writes ``table1.{md,csv,json}``
+    and ``reproduce.json`` (per-step wall and CPU time with provenance, and the history
+    of every call, so the cost of the run that computed the results is kept when a
+    later call only reuses them).
+
+    Parameters
+    ----------
+    profile : str
+        ``smoke``, ``quick`` or ``paper`` (:mod:`nwnbook.pipeline.profiles`).
+    workers : int, optional
+        Local processes for tuning and evaluation (default: all CPUs).
+    storage : str, optional
+        Optuna storage URL shared by the four studies (default the profile's journal).
+    sources : tuple of str
+        Hyperparameters to evaluate (:data:`SOURCES`); ``best`` comes from the studies.
+    """
+    from .tuning import tune
+
+    prof = get_profile(profile)
+    layout = ResultsLayout(results, prof.name)
+    for s in sources:
+        if s not in SOURCES:
+            raise NwnbookError(f"sources must be among {', '.join(SOURCES)}; got {s!r}")
+    n = workers or os.cpu_count() or 1
+    wall0, cpu0 = time.perf_counter(), cpu_clock()
+    steps: list[dict] = []
+    evaluations: list[Evaluation] = []
+    for case in CASES:
+        if "best" in sources:
+            t0, c0 = time.perf_counter(), cpu_clock()
+            summary = tune(
+                case,
+                profile=prof.name,
+                storage=storage,
+                workers=n,
+                results=results,
+                progress=progress,
+            )
+            steps.append(
+                {
+                    "step": f"tune {case.slug}",
+                    "wall_s": time.perf_counter() - t0,
+                    "cpu_s": cpu_clock() - c0,
+                    "trials_run": summary["trials_run_now"],
+                    "finished_trials": summary["finished_trials"],
+                    "trial_wall_s_total": summary["trial_wall_s_total"],
+                    "best_tuning_accuracy": summary["best_value"],
+                }
+            )
+        for source in sources:
+            t0, c0 = time.perf_counter(), cpu_clock()
+            ev = evaluate(
+                case,
+                prof.name,
+                source,
+                storage=storage,
+                workers=n,
+                results=results,
+                progress=progress,
+            )
+            evaluations.append(ev)
+            steps.append(
+                {
+                    "step": f"evaluate {case.slug} {source}",
+                    "wall_s": time.perf_counter() - t0,
+                    "cpu_s": cpu_clock() - c0,
+                    "reused": ev.reused,
+                    "computed_wall_s": ev.provenance["wall_s"],
+                }
+            )
+    meta = {"profile": prof.name, "workers": n, "sources": list(sources)}
+    table = write_tables(evaluations, layout.table1, meta)
+    record = {
+        "profile": prof.name,
+        "table": str(table),
+        "steps": steps,
+        "provenance": provenance(
+            meta, wall_s=time.perf_counter() - wall0, cpu_s=cpu_clock() - cpu0
+        ),
+    }
+    log = layout.reproduce_log
+    history = json.loads(log.read_text()).get("history", []) if log.exists() else []
+    log.write_text(json.dumps({**record, "history": [*history, record]}, indent=2))
+    return record
