@@ -14,8 +14,9 @@ def test_the_profile_and_results_root_come_from_the_environment(monkeypatch, tmp
 
     monkeypatch.setenv("NWNBOOK_PROFILE", "smoke")
     monkeypatch.setenv("NWNBOOK_RESULTS", str(tmp_path))
-    profile, results = chapter_setup()
-    assert profile.name == "smoke" and results == Path(tmp_path)
+    profile, layout = chapter_setup()
+    assert profile.name == "smoke" and layout.root == Path(tmp_path)
+    assert layout.base == Path(tmp_path) / "smoke"
     assert all(plt.rcParams[k] == v for k, v in STYLE.items())
 
 

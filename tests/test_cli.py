@@ -110,5 +110,36 @@ def test_tune_runs_a_resumable_study_from_the_command_line(tmp_path, capsys):
     base = ["tune", "--method", "nonvn", "--tau", "18", "--profile", "smoke", "--storage", store]
     assert main([*base, "--trials", "2"]) == 0
     assert json.loads(capsys.readouterr().out)["finished_trials"] == 2
-    assert main([*base, "--trials", "3", "--resume"]) == 0
+    assert main([*base, "--trials", "3"]) == 0
     assert json.loads(capsys.readouterr().out)["finished_trials"] == 3
+
+
+def test_predict_accepts_any_mackey_glass_delay(capsys):
+    args = ["predict", "--tau", "17", "--n-nodes", "40", "--t-train", "100", "--washout", "20"]
+    assert main([*args, "--horizon", "100", "--json", "--quiet"]) == 0
+    rec = json.loads(capsys.readouterr().out)
+    assert rec["config"]["series"]["tau"] == 17 and "accuracy_100" in rec["metrics"]
+
+
+def test_a_simulation_file_loads_back_as_a_result(tmp_path, capsys):
+    from nwnbook.model import SimulationResult
+
+    out = tmp_path / "run.npz"
+    args = ["simulate", "--nodes", "40", "--steps", "5", "--inputs", "4", "--quiet"]
+    assert main([*args, "--out", str(out)]) == 0
+    capsys.readouterr()
+    run, info = SimulationResult.load(out)
+    assert run.node_voltages.shape == (5, 40) and info["parameters"]["dt_s"] == 0.05
+
+
+def test_a_bug_is_not_disguised_as_bad_input(monkeypatch):
+    import pytest
+
+    import nwnbook.cli as cli
+
+    def broken(args):
+        raise ValueError("an internal inconsistency")
+
+    monkeypatch.setattr(cli, "_cmd_network", broken)
+    with pytest.raises(ValueError, match="internal"):
+        cli.main(["network", "--nodes", "40"])

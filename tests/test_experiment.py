@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 import json
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pytest
 
-import nwnbook.task.experiment as experiment
-from nwnbook.task.experiment import NRMSE_DIVERGED, ExperimentConfig, preset, run_experiment
+from nwnbook.errors import NwnbookError
+from nwnbook.task.experiment import NRMSE_DIVERGED, ExperimentConfig, run_experiment
+from nwnbook.task.mackey_glass import MackeyGlass
 from nwnbook.task.metrics import JS_MAX
+from nwnbook.task.paper import preset
 
 SMALL = {"n_nodes": 60, "n_inputs": 5, "t_train": 300, "washout": 50, "horizon": 500}
 
@@ -26,7 +29,7 @@ def test_result_has_every_metric_and_aligned_trajectories(nonvn_run):
         "nrmse_100",
         "nrmse_500",
         "js_500",
-        "js_500_calibration",
+        "js_calibration_500",
         "train_accuracy",
         "floor_mean_accuracy_100",
         "floor_last_value_accuracy_100",
@@ -44,19 +47,22 @@ def test_teacher_forced_training_fits_well(nonvn_run):
     assert nonvn_run.metrics["train_accuracy"] > 0.9
 
 
-def test_closed_loop_never_reads_the_true_signal(monkeypatch, nonvn_run):
-    original = experiment.mackey_glass
+@dataclass(frozen=True)
+class _GarbageAfter(MackeyGlass):
+    """Mackey–Glass up to ``keep`` values, random numbers after them."""
+
+    keep: int = 0
+
+    def generate(self, n_steps):
+        raw = super().generate(n_steps).copy()
+        raw[self.keep :] = np.random.default_rng(9).uniform(5.0, 9.0, n_steps - self.keep)
+        return raw
+
+
+def test_closed_loop_never_reads_the_true_signal(nonvn_run):
     m_total = SMALL["washout"] + SMALL["t_train"] + 1
-
-    def corrupted(n, params):
-        s = original(n, params)
-        raw = s.raw.copy()
-        garbage = np.random.default_rng(9).uniform(5.0, 9.0, raw.size - m_total)
-        raw[m_total:] = garbage  # everything after training is replaced
-        return type(s)(raw=raw, centred=raw - s.mean, mean=s.mean, params=s.params)
-
-    monkeypatch.setattr(experiment, "mackey_glass", corrupted)
-    again = run_experiment(nonvn_run.config)
+    source = _GarbageAfter(tau=18, keep=m_total)  # everything after training is replaced
+    again = run_experiment(replace(nonvn_run.config, series=source))
     np.testing.assert_array_equal(again.y_pred, nonvn_run.y_pred)
 
 
@@ -124,7 +130,11 @@ def test_paper_presets_carry_the_papers_hyperparameters():
         ({"method": "esn"}, "method"),
         ({"t_train": 5}, "t_train"),
         ({"dt": 0.0}, "dt"),
-        ({"method": "vn", "n_readout": 480}, "n_readout must lie in"),
+        ({"method": "vn", "n_readout": 480}, "n_readout"),
+        ({"series": 0}, "tau"),
+        ({"series": "lorenz"}, "series"),
+        ({"score_window": 600}, "long_window"),
+        ({"horizon": 50}, "horizon"),
         ({"alpha": -1}, "alpha"),
         ({"ridge": float("nan")}, "ridge"),
         ({"nonvn_nodes": 0}, "nonvn_nodes"),
@@ -136,6 +146,36 @@ def test_bad_configurations_are_refused_by_name(kwargs, message):
         ExperimentConfig(**kwargs)
 
 
-def test_unknown_preset_is_refused():
-    with pytest.raises(ValueError, match="tau"):
-        preset("nonvn", 17)
+def test_bad_configurations_raise_the_packages_error():
+    with pytest.raises(NwnbookError):
+        ExperimentConfig(t_train=5)
+
+
+def test_a_delay_the_paper_did_not_use_takes_the_nearest_papers_defaults():
+    cfg = preset("vn", 20)
+    assert cfg.series == MackeyGlass(tau=20)
+    assert replace(cfg, series=MackeyGlass(tau=21)) == preset("vn", 21)
+    assert replace(preset("nonvn", 19), series=MackeyGlass(tau=18)) == preset("nonvn", 18)
+
+
+def test_the_paper_preset_exists_only_for_the_papers_cases():
+    with pytest.raises(NwnbookError, match="tau17"):
+        preset("nonvn", 17, "paper")
+
+
+def test_a_configuration_round_trips_through_json():
+    cfg = ExperimentConfig("vn", 17, alpha=0.7, score_window=50, long_window=300)
+    again = ExperimentConfig.from_dict(json.loads(json.dumps(cfg.to_dict())))
+    assert again == cfg
+
+
+def test_the_metric_windows_are_parameters():
+    cfg = ExperimentConfig("nonvn", 18, score_window=50, long_window=300, **SMALL)
+    m = run_experiment(cfg).metrics
+    assert {"accuracy_50", "nrmse_300", "js_300", "js_calibration_300"} <= set(m)
+    assert "accuracy_100" not in m
+
+
+def test_any_integer_delay_runs():
+    r = run_experiment(ExperimentConfig("nonvn", 30, **{**SMALL, "horizon": 100}))
+    assert r.config.series.tau == 30 and np.isfinite(r.metrics["accuracy_100"])

@@ -8,19 +8,14 @@ import optuna
 import pytest
 
 from nwnbook.cli import main
-from nwnbook.pipeline.runs import EVALUATION_SEEDS
+from nwnbook.pipeline.layout import ResultsLayout
 from nwnbook.pipeline.profiles import get_profile
-from nwnbook.pipeline.protocol import (
-    CASES,
-    PAPER_TABLE1,
-    evaluate,
-    load_evaluation,
-    reproduce,
-    resolve_params,
-    table_markdown,
-    table_rows,
-)
+from nwnbook.pipeline.protocol import evaluate, load_evaluation, reproduce, resolve_params
+from nwnbook.pipeline.runs import EVALUATION_SEEDS
+from nwnbook.pipeline.tables import table_markdown, table_rows
 from nwnbook.pipeline.tuning import SPACES, start_params
+from nwnbook.task import CASES, Case
+from nwnbook.task.paper import PAPER_TABLE1
 
 optuna.logging.set_verbosity(optuna.logging.WARNING)
 
@@ -34,61 +29,66 @@ def smoke_results(tmp_path_factory):
 
 
 def test_evaluation_uses_fresh_seeds_and_never_the_tuning_ones(tmp_path):
-    ev = evaluate("nonvn", 18, "smoke", "default", workers=1, results=tmp_path, progress=False)
+    ev = evaluate(
+        Case("nonvn", 18), "smoke", "default", workers=1, results=tmp_path, progress=False
+    )
     prof = get_profile("smoke")
-    assert ev["seeds"] == list(EVALUATION_SEEDS[: prof.n_eval_seeds])
-    assert not set(ev["seeds"]) & set(prof.tuning_seeds)
-    assert [c["network_seed"] for c in ev["configs"]] == ev["seeds"]
-    assert all(c["horizon"] == 500 for c in ev["configs"])
+    assert ev.seeds == list(EVALUATION_SEEDS[: prof.n_eval_seeds])
+    assert not set(ev.seeds) & set(prof.tuning_seeds)
+    assert [c.network_seed for c in ev.configs] == ev.seeds
+    assert all(c.horizon == 500 for c in ev.configs)
 
 
 def test_an_evaluation_is_reused_when_its_configurations_are_unchanged(tmp_path):
-    first = evaluate("vn", 21, "smoke", "default", workers=1, results=tmp_path, progress=False)
-    again = evaluate("vn", 21, "smoke", "default", workers=1, results=tmp_path, progress=False)
-    assert not first["reused"] and again["reused"]
-    assert again["summary"] == first["summary"]
-    assert (
-        load_evaluation("vn", 21, "smoke", "default", results=tmp_path)["seeds"] == first["seeds"]
-    )
+    case = Case("vn", 21)
+    first = evaluate(case, "smoke", "default", workers=1, results=tmp_path, progress=False)
+    again = evaluate(case, "smoke", "default", workers=1, results=tmp_path, progress=False)
+    assert not first.reused and again.reused
+    assert again == first  # every record, summary and provenance read back as written
+    assert load_evaluation(case, "smoke", "default", results=tmp_path).seeds == first.seeds
 
 
 def test_an_evaluation_records_provenance_and_saves_trajectories(tmp_path):
-    ev = evaluate("nonvn", 21, "smoke", "default", workers=1, results=tmp_path, progress=False)
-    info = ev["provenance"]
+    ev = evaluate(
+        Case("nonvn", 21), "smoke", "default", workers=1, results=tmp_path, progress=False
+    )
+    info = ev.provenance
     assert {"command", "git_commit", "versions", "date", "wall_s", "cpu_s"} <= set(info)
     assert info["cpu_s"] > 0
-    runs = tmp_path / "smoke" / "evaluation" / "runs" / "default"
-    assert sorted(p.name for p in runs.iterdir()) == sorted(r["file"] for r in ev["records"])
+    runs = ResultsLayout(tmp_path, "smoke").runs("default")
+    assert sorted(p.name for p in runs.iterdir()) == sorted(r.file for r in ev.records)
+    run = ev.load_run(ev.records[0], ResultsLayout(tmp_path, "smoke"))
+    assert run.config == ev.records[0].config and run.metrics == ev.records[0].metrics
 
 
 def test_best_params_without_a_study_are_refused_clearly(tmp_path):
     with pytest.raises(ValueError, match="no study"):
-        resolve_params("vn", 18, "smoke", "best", results=tmp_path)
+        resolve_params(Case("vn", 18), "smoke", "best", results=tmp_path)
 
 
-@pytest.mark.parametrize(
-    ("args", "message"),
-    [
-        (("esn", 18, "smoke", "default"), "method"),
-        (("vn", 17, "smoke", "default"), "tau"),
-        (("vn", 18, "smoke", "tuned"), "source"),
-    ],
-)
-def test_bad_cases_and_sources_are_refused(tmp_path, args, message):
-    with pytest.raises(ValueError, match=message):
-        resolve_params(*args, results=tmp_path)
+def test_an_unknown_source_is_refused(tmp_path):
+    with pytest.raises(ValueError, match="source"):
+        resolve_params(Case("vn", 18), "smoke", "tuned", results=tmp_path)
 
 
 def test_a_missing_evaluation_names_the_command_that_makes_it(tmp_path):
     with pytest.raises(ValueError, match="nwnbook evaluate"):
-        load_evaluation("vn", 18, "smoke", results=tmp_path)
+        load_evaluation(Case("vn", 18), "smoke", results=tmp_path)
+
+
+def test_a_damaged_evaluation_file_is_named_in_the_error(tmp_path):
+    path = ResultsLayout(tmp_path, "smoke").evaluation("vn-tau18-best")
+    path.parent.mkdir(parents=True)
+    path.write_text('{"format": 3, "name": ')
+    with pytest.raises(ValueError, match="vn-tau18-best.json"):
+        load_evaluation(Case("vn", 18), "smoke", results=tmp_path)
 
 
 @pytest.mark.parametrize("space", ["paper", "wide", "smoke"])
-@pytest.mark.parametrize(("method", "tau"), CASES)
-def test_the_first_trial_lies_inside_its_search_space(space, method, tau):
-    params = start_params(method, tau, get_profile("quick"), space)
-    for d in SPACES[space][method]:
+@pytest.mark.parametrize("case", CASES)
+def test_the_first_trial_lies_inside_its_search_space(space, case):
+    params = start_params(case, get_profile("quick"), space)
+    for d in SPACES[space][case.method]:
         assert d.low <= params[d.name] <= d.high
 
 
@@ -96,7 +96,7 @@ def test_reproduce_writes_table1_for_every_case_and_source(smoke_results):
     root = smoke_results
     rows = json.loads((root / "smoke" / "table1.json").read_text())["rows"]
     assert {(r["method"], r["tau"], r["source"]) for r in rows} == {
-        (m, t, s) for m, t in CASES for s in ("best", "default")
+        (c.method, c.tau, s) for c in CASES for s in ("best", "default")
     }
     text = (root / "smoke" / "table1.md").read_text()
     assert "0.9045 ± 0.0386" in text  # the paper's VN tau 18 value sits beside ours
@@ -117,20 +117,21 @@ def test_reproduce_again_reuses_everything(smoke_results):
 
 def test_the_best_source_evaluates_the_study_best_trial(smoke_results):
     root = smoke_results
-    ev = load_evaluation("vn", 18, "smoke", "best", results=root)
-    assert ev["origin"]["finished_trials"] == 4
-    for key, value in ev["params"].items():
-        assert all(c[key] == value for c in ev["configs"])
+    ev = load_evaluation(Case("vn", 18), "smoke", "best", results=root)
+    assert ev.origin["finished_trials"] == 4
+    for key, value in ev.params.items():
+        assert all(getattr(c, key) == value for c in ev.configs)
 
 
 def test_table_rows_carry_mean_sd_and_the_paper_values(smoke_results):
     root = smoke_results
-    ev = load_evaluation("nonvn", 21, "smoke", "best", results=root)
+    case = Case("nonvn", 21)
+    ev = load_evaluation(case, "smoke", "best", results=root)
     (row,) = table_rows([ev])
-    acc = [r["metrics"]["accuracy_100"] for r in ev["records"]]
+    acc = [r.score for r in ev.records]
     assert row["accuracy_100_mean"] == pytest.approx(sum(acc) / len(acc))
-    assert row["paper_accuracy_100_mean"] == PAPER_TABLE1[("nonvn", 21)]["accuracy_100"][0]
-    assert table_markdown([row]).count("| 21 | Non-VN | best |") == 2
+    assert row["paper_accuracy_100_mean"] == PAPER_TABLE1[case]["accuracy_100"][0]
+    assert table_markdown([row]).count("| 21 | non-VN | best |") == 2
 
 
 def test_cli_evaluate_prints_the_table_and_refuses_a_missing_study(tmp_path, capsys):
@@ -145,17 +146,16 @@ def test_cli_evaluate_prints_the_table_and_refuses_a_missing_study(tmp_path, cap
 def test_cli_reproduce_writes_the_tables_and_refuses_an_unknown_profile(tmp_path, capsys):
     args = ["reproduce", "--results", str(tmp_path), "--quiet", "--params", "default"]
     assert main([*args, "--profile", "smoke", "--workers", "1"]) == 0
-    assert "| 21 | Non-VN | default |" in capsys.readouterr().out
+    assert "| 21 | non-VN | default |" in capsys.readouterr().out
     assert (tmp_path / "smoke" / "table1.md").exists()
     assert main([*args, "--profile", "huge"]) == 2
     assert "profile must be one of" in capsys.readouterr().err
 
 
 def test_the_median_run_is_the_middle_record_with_its_trajectories(smoke_results):
-    from nwnbook.pipeline.protocol import median_run
-
-    ev = load_evaluation("vn", 21, "smoke", "best", results=smoke_results)
-    rec, run = median_run(ev, "accuracy_100", results=smoke_results)
-    accs = sorted(r["metrics"]["accuracy_100"] for r in ev["records"])
-    assert rec["metrics"]["accuracy_100"] == accs[(len(accs) - 1) // 2]
-    assert run["y_pred"].shape == (500,)
+    ev = load_evaluation(Case("vn", 21), "smoke", "best", results=smoke_results)
+    rec = ev.median_record("accuracy_100")
+    run = ev.load_run(rec, ResultsLayout(smoke_results, "smoke"))
+    accs = sorted(r.score for r in ev.records)
+    assert rec.score == accs[(len(accs) - 1) // 2]
+    assert run.y_pred.shape == (500,)

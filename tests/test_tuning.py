@@ -6,39 +6,42 @@ import optuna
 import pytest
 from optuna.trial import TrialState
 
+from nwnbook.pipeline.layout import ResultsLayout
 from nwnbook.pipeline.profiles import get_profile
 from nwnbook.pipeline.tuning import SPACES, Dimension, make_storage, tune
+from nwnbook.task import Case
 
 optuna.logging.set_verbosity(optuna.logging.WARNING)
+LAYOUT = ResultsLayout("results", "smoke")
 
 
 def _complete(path, name):
     study = optuna.load_study(
-        study_name=name, storage=make_storage(str(path), get_profile("smoke"))
+        study_name=name, storage=make_storage(str(path), LAYOUT)
     )
     return study.get_trials(states=(TrialState.COMPLETE,))
 
 
 def test_a_study_ends_with_exactly_the_requested_finished_trials(tmp_path):
-    out = tune("nonvn", 18, trials=3, profile="smoke", storage=str(tmp_path / "s.journal"))
+    out = tune(Case("nonvn", 18), trials=3, profile="smoke", storage=str(tmp_path / "s.journal"))
     assert out["finished_trials"] == 3
     assert len(_complete(tmp_path / "s.journal", out["study"])) == 3
 
 
 def test_rerunning_continues_the_study_and_keeps_finished_trials(tmp_path):
     store = str(tmp_path / "s.journal")
-    first = tune("nonvn", 21, trials=2, profile="smoke", storage=store)
+    first = tune(Case("nonvn", 21), trials=2, profile="smoke", storage=store)
     before = {t.number: t.params for t in _complete(tmp_path / "s.journal", first["study"])}
-    again = tune("nonvn", 21, trials=4, profile="smoke", storage=store)
+    again = tune(Case("nonvn", 21), trials=4, profile="smoke", storage=store)
     after = {t.number: t.params for t in _complete(tmp_path / "s.journal", again["study"])}
     assert again["finished_trials"] == 4
     assert all(after[n] == p for n, p in before.items())
-    assert tune("nonvn", 21, trials=4, profile="smoke", storage=store)["finished_trials"] == 4
+    assert tune(Case("nonvn", 21), trials=4, profile="smoke", storage=store)["finished_trials"] == 4
 
 
 def test_two_workers_share_one_study_without_duplicates(tmp_path):
     store = str(tmp_path / "s.journal")
-    out = tune("vn", 18, trials=4, profile="smoke", storage=store, workers=2)
+    out = tune(Case("vn", 18), trials=4, profile="smoke", storage=store, workers=2)
     trials = _complete(tmp_path / "s.journal", out["study"])
     assert out["finished_trials"] == 4
     assert len({t.number for t in trials}) == 4
@@ -66,15 +69,19 @@ def test_bad_configuration_is_refused_clearly(tmp_path, kwargs, message):
         **kwargs,
     }
     with pytest.raises(ValueError, match=message):
-        tune(**args)
+        tune(Case(args.pop("method"), args.pop("tau")), **args)
+
+
+def test_any_mackey_glass_delay_can_be_tuned(tmp_path):
+    out = tune(Case("nonvn", 17), trials=1, profile="smoke", storage=str(tmp_path / "s.j"))
+    assert out["study"] == "nonvn-tau17-smoke-smoke" and out["finished_trials"] == 1
 
 
 def test_an_empty_search_space_is_refused(tmp_path, monkeypatch):
     monkeypatch.setitem(SPACES, "empty", {"nonvn": ()})
     with pytest.raises(ValueError, match="empty"):
         tune(
-            "nonvn",
-            18,
+            Case("nonvn", 18),
             trials=1,
             profile="smoke",
             space="empty",
@@ -142,7 +149,7 @@ def test_a_killed_worker_loses_no_finished_trial_and_a_rerun_reaches_the_count(t
     assert proc.returncode == -signal.SIGKILL, "the worker ended before it was killed"
     assert 2 <= len(finished) < 12
     before = {t.number: t.params for t in _complete(store, "k")}
-    out = tune("nonvn", 18, trials=12, profile="smoke", storage=str(store), name="k")
+    out = tune(Case("nonvn", 18), trials=12, profile="smoke", storage=str(store), name="k")
     after = {t.number: t.params for t in _complete(store, "k")}
     assert out["finished_trials"] == 12
     assert all(after[n] == p for n, p in before.items())
@@ -166,7 +173,7 @@ def _postgres_url() -> str:
 def test_two_workers_share_a_postgresql_study():
     url = _postgres_url()
     name = f"pg-{__import__('uuid').uuid4().hex[:8]}"
-    out = tune("nonvn", 18, trials=4, profile="smoke", storage=url, name=name, workers=2)
+    out = tune(Case("nonvn", 18), trials=4, profile="smoke", storage=url, name=name, workers=2)
     study = optuna.load_study(study_name=name, storage=url)
     numbers = [t.number for t in study.get_trials(states=(TrialState.COMPLETE,))]
     assert out["finished_trials"] == 4 and sorted(numbers) == list(range(4))
@@ -193,7 +200,7 @@ def test_a_pruned_trial_stops_after_its_first_realisation_and_keeps_its_result()
 
     trial = _PruningTrial()
     with pytest.raises(optuna.TrialPruned):
-        objective("nonvn", 18, {}, get_profile("smoke"), trial=trial)
+        objective(Case("nonvn", 18), {}, get_profile("smoke"), trial=trial)
     assert [step for step, _ in trial.reported] == [0]
     assert len(trial.user_attrs["accuracies"]) == 1
 
@@ -203,8 +210,8 @@ def test_pruned_trials_count_towards_the_budget(tmp_path, monkeypatch):
 
     monkeypatch.setattr(tuning, "PRUNE_STARTUP", 1)
     store = str(tmp_path / "s.journal")
-    out = tune("nonvn", 18, trials=6, profile="smoke", storage=store, name="p")
-    study = optuna.load_study(study_name="p", storage=make_storage(store, get_profile("smoke")))
+    out = tune(Case("nonvn", 18), trials=6, profile="smoke", storage=store, name="p")
+    study = optuna.load_study(study_name="p", storage=make_storage(store, LAYOUT))
     states = [t.state for t in study.trials]
     assert out["finished_trials"] == 6 == len(states)
     assert set(states) <= {TrialState.COMPLETE, TrialState.PRUNED}
