@@ -31,7 +31,9 @@ $(VENV)/.stamp-book: pyproject.toml constraints.txt | $(BIN)/python
 CHAPTERS := $(wildcard notebooks/*.py)
 RESULTS  := $(CURDIR)/results
 
-test: $(VENV)/.stamp-test
+# The tests include tests/test_book_build.py (`jupyter-book build book`, smoke profile),
+# so they need the book's packages too.
+test: $(VENV)/.stamp-test $(VENV)/.stamp-book
 	$(BIN)/ruff check nwnbook tests benchmarks studies notebooks tools
 	$(BIN)/python -m pytest
 	$(BIN)/jupytext --to ipynb --quiet $(CHAPTERS)
@@ -42,9 +44,11 @@ lint: $(VENV)/.stamp-test
 
 # The results of the profile first (idempotent: reused when present, with progress bars
 # here rather than inside the chapters), then every chapter is executed into the book.
+# The book's source root is book/ (its _config.yml and _toc.yml link to the top-level
+# ones); the site lands in _build/<profile>/_build/html.
 book: $(VENV)/.stamp-book
 	NWNBOOK_RESULTS=$(RESULTS) $(BIN)/nwnbook reproduce --profile $(PROFILE) --results $(RESULTS)
-	NWNBOOK_PROFILE=$(PROFILE) NWNBOOK_RESULTS=$(RESULTS) $(BIN)/jupyter-book build . --path-output $(BOOK_OUT) -n -W --keep-going
+	NWNBOOK_PROFILE=$(PROFILE) NWNBOOK_RESULTS=$(RESULTS) $(BIN)/jupyter-book build book --path-output $(BOOK_OUT) -n -W --keep-going
 	$(BIN)/python tools/check_site.py $(BOOK_OUT)/_build/html
 	@echo "book: $(BOOK_OUT)/_build/html/index.html"
 
@@ -56,4 +60,4 @@ constraints: $(VENV)/.stamp-test $(VENV)/.stamp-book
 	$(PIP) freeze --exclude-editable | grep -v '^nwnbook' > constraints.txt
 
 clean:
-	rm -rf _build .pytest_cache .ruff_cache
+	rm -rf _build book/_build book/api .pytest_cache .ruff_cache

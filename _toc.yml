@@ -1,12 +1,16 @@
+# The book's table of contents (Jupyter Book 1). The source root is book/: the build
+# command is `jupyter-book build book`, which reads this file through the symlink
+# book/_toc.yml, so every path below is relative to book/ (book/notebooks is a symlink
+# to the chapters in notebooks/). This is the only copy; edit it here.
 format: jb-book
-root: book/intro
+root: intro
 parts:
   - caption: Results
     chapters:
       - file: notebooks/06_results_summary
   - caption: Model and method
     chapters:
-      - file: book/model
+      - file: model
       - file: notebooks/01_network
       - file: notebooks/02_memory
   - caption: Prediction
@@ -19,5 +23,8 @@ parts:
       - file: notebooks/07_open_questions
   - caption: Reproducibility
     chapters:
-      - file: book/reproduction
-      - file: book/bibliography
+      - file: reproduction
+      - file: bibliography
+  - caption: Reference
+    chapters:
+      - file: api

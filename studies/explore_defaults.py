@@ -15,8 +15,9 @@ import json
 from dataclasses import replace
 from pathlib import Path
 
-from nwnbook.evaluate import EXPLORATION_SEEDS, run_many, summarise
-from nwnbook.experiment import preset
+from nwnbook.pipeline.records import Summary
+from nwnbook.pipeline.runs import EXPLORATION_SEEDS, run_many
+from nwnbook.task import preset
 
 GRIDS = {
     "nonvn": {"alpha": [0.2, 0.5, 1.0], "ridge": [1e-7, 1e-5, 1e-3]},
@@ -50,18 +51,17 @@ def main() -> None:
         records = run_many(configs)
         rows = []
         for k, s in enumerate(settings):
-            summary = summarise(records[k * len(seeds) : (k + 1) * len(seeds)])
-            rows.append({"setting": s, "summary": summary})
-        rows.sort(key=lambda r: -r["summary"]["accuracy_100"]["mean"])
+            rows.append((s, Summary.of(records[k * len(seeds) : (k + 1) * len(seeds)])))
+        rows.sort(key=lambda r: -r[1].score.mean)
         name = f"{method}_tau{tau}{args.tag}.json"
-        (args.out / name).write_text(json.dumps(rows, indent=2))
+        body = [{"setting": s, "summary": summary.to_json()} for s, summary in rows]
+        (args.out / name).write_text(json.dumps(body, indent=2))
         print(f"\n{method} tau={tau} (seeds {seeds[0]}-{seeds[-1]})")
-        for r in rows:
-            a = r["summary"]["accuracy_100"]
-            f = r["summary"]["floor_mean_accuracy_100"]["mean"]
+        for setting, summary in rows:
             print(
-                f"  {r['setting']}  acc {a['mean']:.3f} +- {a['sd']:.3f}  floor {f:.3f}  "
-                f"diverged {r['summary']['diverged']}  js {r['summary']['js_500']['mean']:.3f}"
+                f"  {setting}  acc {summary.score.pm()}  "
+                f"floor {summary['floor_mean_accuracy_100'].mean:.3f}  "
+                f"diverged {summary.diverged}  js {summary['js_500'].mean:.3f}"
             )
 
 

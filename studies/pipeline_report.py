@@ -18,14 +18,20 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
-from nwnbook.evaluate import EVALUATION_SEEDS, run_many, summarise, write_table
-from nwnbook.experiment import HEADLINE_METRICS, preset
-from nwnbook.provenance import provenance
+from nwnbook.pipeline.provenance import provenance
+from nwnbook.pipeline.records import Summary
+from nwnbook.pipeline.runs import EVALUATION_SEEDS, run_many
+from nwnbook.pipeline.tables import write_table
+from nwnbook.task import preset
+from nwnbook.task.metrics import summary_keys
+
+HEADLINE_METRICS = summary_keys(100, 500)
 
 
-def _fmt(s: dict, key: str) -> str:
-    v = s.get(key)
-    return f"{v['mean']:.3f} ± {v['sd']:.3f}" if v else "–"
+def _fmt(s: Summary, key: str) -> str:
+    if key == "accuracy_100_non_diverged":
+        return s.score_non_diverged.pm() if s.score_non_diverged else "–"
+    return s[key].pm() if key in s else "–"
 
 
 def main() -> None:
@@ -46,7 +52,7 @@ def main() -> None:
     records = run_many(configs)
     rows = []
     for k, (which, m, tau, scheme) in enumerate(cells):
-        s = summarise(records[k * len(seeds) : (k + 1) * len(seeds)])
+        s = Summary.of(records[k * len(seeds) : (k + 1) * len(seeds)])
         cfg = preset(m, tau, which)
         rows.append(
             {
@@ -57,11 +63,12 @@ def main() -> None:
                 "alpha": cfg.alpha,
                 "ridge": cfg.ridge,
                 "t_train": cfg.t_train,
-                "n": s["n"],
-                "diverged": s["diverged"],
+                "n": s.n,
+                "diverged": s.diverged,
                 **{
-                    f"{key}_{stat}": s[key][stat]
+                    f"{key}_{stat}": getattr(s[key], stat)
                     for key in HEADLINE_METRICS
+                    if key in s
                     for stat in ("mean", "sd")
                 },
                 "summary": s,
@@ -75,7 +82,7 @@ def main() -> None:
         cpu_s_main=time.process_time() - c0,
     )
     (args.out / "records.json").write_text(
-        json.dumps({"provenance": info, "records": records}, indent=1)
+        json.dumps({"provenance": info, "records": [r.to_json() for r in records]}, indent=1)
     )
     lines = [
         f"Evaluation seeds {seeds[0]}-{seeds[-1]}; git {info['git_commit']}; "
@@ -94,7 +101,7 @@ def main() -> None:
             f"{_fmt(s, 'accuracy_100')} | {_fmt(s, 'accuracy_100_non_diverged')} | "
             f"{_fmt(s, 'floor_mean_accuracy_100')} | "
             f"{_fmt(s, 'floor_last_value_accuracy_100')} | {_fmt(s, 'train_accuracy')} | "
-            f"{_fmt(s, 'nrmse_500')} | {_fmt(s, 'js_500')} | {_fmt(s, 'js_500_calibration')} | "
+            f"{_fmt(s, 'nrmse_500')} | {_fmt(s, 'js_500')} | {_fmt(s, 'js_calibration_500')} | "
             f"{r['diverged']}/{r['n']} |"
         )
     (args.out / "report.md").write_text("\n".join(lines) + "\n")

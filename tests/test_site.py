@@ -24,14 +24,34 @@ def _site(tmp_path, pages: dict[str, str]) -> Path:
 
 def test_the_toc_lists_the_intro_and_every_chapter():
     pages = check_site.toc_pages()
-    assert pages[0] == "book/intro"
-    assert {"notebooks/01_network", "notebooks/03_vn_vs_nonvn", "book/reproduction"} <= set(pages)
-    assert all((ROOT / f"{p}.py").exists() or (ROOT / f"{p}.md").exists() for p in pages)
+    assert pages[0] == "intro"
+    assert {"notebooks/01_network", "notebooks/03_vn_vs_nonvn", "reproduction", "api"} <= set(pages)
+    # Paths are relative to the source root book/, whose notebooks/ links to the chapters.
+    src = check_site.SOURCE
+    assert all((src / f"{p}.py").is_file() or (src / f"{p}.md").is_file() for p in pages)
+    chapters = {f"notebooks/{p.stem}" for p in (ROOT / "notebooks").glob("*.py")}
+    assert chapters <= set(pages)
+
+
+def test_one_configuration_and_one_toc():
+    """book/ reads the top-level _config.yml and _toc.yml through symlinks, never copies."""
+    for name in ("_config.yml", "_toc.yml", "notebooks"):
+        link = ROOT / "book" / name
+        assert link.is_symlink(), f"book/{name} must be a symlink"
+        assert link.resolve() == (ROOT / name).resolve()
 
 
 def test_a_complete_site_passes(tmp_path):
-    site = _site(tmp_path, {"book/intro": "<p>text</p>", "notebooks/a": '<img src="x.png">'})
-    assert check_site.check_site(site, ["book/intro", "notebooks/a"]) == []
+    site = _site(tmp_path, {"intro": "<p>text</p>", "notebooks/a": '<img src="x.png">'})
+    assert check_site.check_site(site, ["intro", "notebooks/a"]) == []
+
+
+def test_an_api_page_without_its_generated_pages_is_reported(tmp_path):
+    site = _site(tmp_path, {"api": "<p>API</p>"})
+    (found,) = check_site.check_site(site, ["api"])
+    assert "api/nwnbook.html is missing" in found
+    _site(tmp_path, {"api/nwnbook": "<p>the package</p>"})
+    assert check_site.check_site(site, ["api"]) == []
 
 
 def test_an_empty_build_is_reported(tmp_path):

@@ -1,5 +1,5 @@
 """Check a built Jupyter Book: every page of ``_toc.yml`` exists, chapters hold figures,
-and no page shows error output.
+the API reference has its generated module pages, and no page shows error output.
 
 A wrong Jupyter Book version (2.x on this layout) exits 0 and builds nothing, and a
 chapter can fail quietly into a page with a traceback; ``make book`` runs this after the
@@ -15,7 +15,10 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+SOURCE = ROOT / "book"  # the source root of `jupyter-book build book`
 FIGURE_PAGES = "notebooks/"  # chapters under this prefix must hold at least one figure
+# Pages that autosummary generates (not in _toc.yml), required when their parent is listed.
+GENERATED_PAGES = {"api": ["api/nwnbook"]}
 BAD_MARKERS = {
     "Traceback (most recent call last)": "a Python traceback",
     'class="output stderr"': "stderr output",
@@ -23,8 +26,12 @@ BAD_MARKERS = {
 }
 
 
-def toc_pages(toc: Path = ROOT / "_toc.yml") -> list[str]:
-    """The ``root`` and every ``file:`` entry of the table of contents, in order."""
+def toc_pages(toc: Path = SOURCE / "_toc.yml") -> list[str]:
+    """The ``root`` and every ``file:`` entry of the table of contents, in order.
+
+    They are relative to the source root ``book/`` (which reads the top-level
+    ``_toc.yml`` through a symlink), as are the page paths of the built site.
+    """
     text = toc.read_text()
     return re.findall(r"^\s*(?:root|-?\s*file):\s*(\S+)\s*$", text, flags=re.M)
 
@@ -37,6 +44,11 @@ def check_site(html_dir: str | Path, pages: list[str] | None = None) -> list[str
     problems = []
     for page in pages if pages is not None else toc_pages():
         path = html_dir / f"{page}.html"
+        problems += [
+            f"{html_dir / sub}.html is missing (generated for {page})"
+            for sub in GENERATED_PAGES.get(page, [])
+            if not (html_dir / f"{sub}.html").is_file()
+        ]
         if not path.is_file():
             problems.append(f"{path} is missing")
             continue
