@@ -83,17 +83,6 @@ sphinx:
     nitpick_ignore_regex:
       - ["py:class", "(?!nwnbook\\.).*"]
       - ["py:.*", "(numpy|scipy|optuna|networkx|matplotlib|numba|tqdm|pathlib|collections|typing|argparse)(\\..*)?"]
-      # Known broken references in the package's docstrings (constants without a
-      # docstring are not documented; bare names of other modules do not resolve).
-      # To be fixed in the docstrings; then delete the line here.
-      - ["py:data", "(nwnbook\\.(\\w+\\.)*profiles\\.)?(TUNING_SEEDS|EXPLORATION_SEEDS|EVALUATION_SEEDS)"]
-      - ["py:data", "SOURCES"]
-      - ["py:meth", "ExperimentConfig\\.with_seed"]
-      - ["py:attr", "JunctionParams\\.decay_stops_at_zero"]
-    # A known docstring bug too: the docstring of NRMSE_DIVERGED has |u| outside double
-    # backticks, which reST reads as a substitution; this defines it to render as
-    # written. Delete it once the docstring quotes it.
-    rst_prolog: ".. |u| replace:: \\|u\\|\n"
     suppress_warnings:
       - myst.domains  # Jupyter Book's default
       # autosummary's module pages carry their own toctree (the package's sub-modules)

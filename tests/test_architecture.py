@@ -13,16 +13,12 @@ import pytest
 
 import nwnbook
 
-MODULES = sorted(
-    m.name for m in pkgutil.walk_packages(nwnbook.__path__, prefix="nwnbook.")
-)
+MODULES = sorted(m.name for m in pkgutil.walk_packages(nwnbook.__path__, prefix="nwnbook."))
 LAYERS = ("nwnbook.model", "nwnbook.task", "nwnbook.pipeline", "nwnbook.report")
 
 
 def _fresh(code: str) -> str:
-    out = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, timeout=120
-    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     return out.stdout
 

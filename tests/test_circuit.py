@@ -7,10 +7,10 @@ import pytest
 
 from nwnbook.model import preconditioners
 from nwnbook.model.electrodes import check_electrodes, choose_electrodes
+from nwnbook.model.junction import conductance
 from nwnbook.model.laplacian import kcl_residual, reduced_laplacian, wiring
 from nwnbook.model.mna import solve_mna_dense
 from nwnbook.model.pcg import pcg_solve
-from nwnbook.model.junction import conductance
 
 
 def _setup(net, seed=0):

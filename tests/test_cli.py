@@ -6,8 +6,8 @@ import json
 
 import numpy as np
 
-from nwnbook.model.laplacian import kcl_residual
 from nwnbook.cli import main
+from nwnbook.model.laplacian import kcl_residual
 
 
 def test_network_prints_json_statistics(capsys, tmp_path):

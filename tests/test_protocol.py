@@ -80,7 +80,7 @@ def test_a_damaged_evaluation_file_is_named_in_the_error(tmp_path):
     path = ResultsLayout(tmp_path, "smoke").evaluation("vn-tau18-best")
     path.parent.mkdir(parents=True)
     path.write_text('{"format": 3, "name": ')
-    with pytest.raises(ValueError, match="vn-tau18-best.json"):
+    with pytest.raises(ValueError, match=r"vn-tau18-best\.json"):
         load_evaluation(Case("vn", 18), "smoke", results=tmp_path)
 
 

@@ -7,9 +7,9 @@ import pytest
 
 from nwnbook.model import preconditioners
 from nwnbook.model.electrodes import choose_electrodes
+from nwnbook.model.junction import JunctionParams, conductance, update_state
 from nwnbook.model.laplacian import kcl_residual
 from nwnbook.model.mna import solve_mna_dense
-from nwnbook.model.junction import JunctionParams, conductance, update_state
 from nwnbook.model.simulate import Record, Simulator, SolverOptions, default_drive, simulate
 
 DT = 0.05

@@ -16,9 +16,7 @@ LAYOUT = ResultsLayout("results", "smoke")
 
 
 def _complete(path, name):
-    study = optuna.load_study(
-        study_name=name, storage=make_storage(str(path), LAYOUT)
-    )
+    study = optuna.load_study(study_name=name, storage=make_storage(str(path), LAYOUT))
     return study.get_trials(states=(TrialState.COMPLETE,))
 
 

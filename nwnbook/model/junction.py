@@ -63,7 +63,7 @@ class JunctionConstants(NamedTuple):
     lambda_crit: float
     """State at which the gap closes (V s)."""
     lambda_max: float
-    """Bound on |lambda| (V s)."""
+    """Bound on ``|lambda|`` (V s)."""
     r_on: float
     """Filament resistance (Ohm)."""
     g_residual: float
@@ -312,7 +312,7 @@ def update_state(
     """One explicit Euler step of paper Eq. 1, clipped to ``[-lambda_max, lambda_max]``.
 
     ``lambda(t + dt) = clip(lambda(t) + dt * rate(lambda(t), v(t)))``, with the optional
-    stop at zero of :attr:`JunctionParams.decay_stops_at_zero`.
+    stop at zero of ``JunctionParams(decay_stops_at_zero=True)``.
 
     Parameters
     ----------

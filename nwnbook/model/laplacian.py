@@ -29,27 +29,22 @@ __all__ = ["Wiring", "kcl_residual", "reduced_laplacian", "wiring"]
 
 
 class Wiring(NamedTuple):
-    """Edges and electrodes in the index form the compiled kernels use.
-
-    Attributes
-    ----------
-    ea, eb : numpy.ndarray, shape (E,), int64
-        The two end nodes of each junction (junction voltage ``V[ea] - V[eb]``).
-    fa, fb : numpy.ndarray, shape (E,), int64
-        Their positions among the free nodes, -1 for an electrode.
-    free : numpy.ndarray, shape (n_f,), int64
-        The free nodes.
-    inputs, ground : numpy.ndarray, int64
-        Input electrodes (K,) and grounded nodes.
-    """
+    """Edges and electrodes in the index form the compiled kernels use (int64 arrays)."""
 
     ea: np.ndarray
+    """(E,) first end node of each junction (junction voltage ``V[ea] - V[eb]``)."""
     eb: np.ndarray
+    """(E,) second end node."""
     fa: np.ndarray
+    """(E,) position of ``ea`` among the free nodes, -1 for an electrode."""
     fb: np.ndarray
+    """(E,) position of ``eb`` among the free nodes, -1 for an electrode."""
     free: np.ndarray
+    """(n_f,) the free nodes."""
     inputs: np.ndarray
+    """(K,) input electrodes."""
     ground: np.ndarray
+    """Grounded nodes."""
 
 
 def wiring(edges: np.ndarray, n_nodes: int, inputs: np.ndarray, ground: np.ndarray) -> Wiring:

@@ -9,13 +9,13 @@ solve of :mod:`nwnbook.model.mna`.
 
 Return codes of :func:`pcg_solve`:
 
-=======  ==========================================================================
-value    meaning
-=======  ==========================================================================
+========  =========================================================================
+value     meaning
+========  =========================================================================
 ``>= 0``  converged after that many iterations (0: the warm start already was)
-``-1``    not converged in ``max_iter`` iterations, a NaN, or a preconditioner that
-          is not positive definite
-=======  ==========================================================================
+``-1``    not converged in ``max_iter`` iterations, a NaN, or a preconditioner
+          that is not positive definite
+========  =========================================================================
 
 Examples
 --------

@@ -4,7 +4,7 @@ Consecutive steps of the time loop change few conductances much: at a typical
 operating point ~30 of ~9,900 junctions change by more than 1e-9 (relative) per step
 and ~60 within 20 steps. Every preconditioner here is therefore built from the reduced
 Laplacian ``A0 = L_ff(g0)`` at a recent set of conductances ``g0`` and refreshed by the
-time loop when it pays (:class:`nwnbook.simulate.SolverOptions`):
+time loop when it pays (:class:`nwnbook.model.simulate.SolverOptions`):
 
 ``chol``
     Cholesky factor ``A0 = U^T U`` (LAPACK ``potrf``); applied by two BLAS ``trsv``.

@@ -87,7 +87,7 @@ class SolverOptions:
     Parameters
     ----------
     preconditioner : {"auto", "chol", "chol32", "lowrank", "dense", "dense32", "jacobi"}
-        See :mod:`nwnbook.preconditioners`. ``auto`` picks ``chol32`` up to 750 free
+        See :mod:`nwnbook.model.preconditioners`. ``auto`` picks ``chol32`` up to 750 free
         nodes and ``jacobi`` above.
     vtol : float
         Stop when the estimated voltage error is at most ``vtol`` times the largest
@@ -499,26 +499,20 @@ class Simulator:
 
 
 class LoopState(NamedTuple):
-    """The simulator's mutable arrays as the compiled loop updates them.
-
-    Attributes
-    ----------
-    v, v_probe : numpy.ndarray, shape (N,)
-        Node voltages (V) of the last solve and of the network-conductance probe.
-    lam, g : numpy.ndarray, shape (E,)
-        Junction states (V s) and conductances (S).
-    excess : numpy.ndarray, shape (2,)
-        Since the last refresh: PCG iterations beyond two per solve; junctions moved.
-    work : numpy.ndarray, shape (6, n_f)
-        PCG scratch.
-    """
+    """The simulator's mutable arrays as the compiled loop updates them."""
 
     v: np.ndarray
+    """(N,) node voltages (V) of the last solve."""
     v_probe: np.ndarray
+    """(N,) node voltages (V) of the network-conductance probe (inputs at 1 V)."""
     lam: np.ndarray
+    """(E,) junction states (V s)."""
     g: np.ndarray
+    """(E,) junction conductances (S)."""
     excess: np.ndarray
+    """(2,) since the last refresh: PCG iterations beyond two per solve; junctions moved."""
     work: np.ndarray
+    """(6, n_f) PCG scratch."""
 
 
 class LoopSettings(NamedTuple):

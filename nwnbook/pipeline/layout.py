@@ -1,15 +1,15 @@
 """Where results live: every path under ``<results>/<profile>/`` in one place.
 
-=====================================  ===============================================
-path                                   content
-=====================================  ===============================================
-``optuna.journal``                     the profile's Optuna studies (default storage)
-``evaluation/<name>.json``             an evaluation (:class:`~.records.Evaluation`)
-``evaluation/runs/<group>/<run>.npz``  one run's trajectories and record
-``table-<case>-<source>.{md,csv,json}``  one case's table (``nwnbook evaluate``)
-``table1.{md,csv,json}``               Table 1 of the four cases (``nwnbook reproduce``)
-``reproduce.json``                     cost and history of ``nwnbook reproduce``
-=====================================  ===============================================
+=========================================  ===========================================
+path                                       content
+=========================================  ===========================================
+``optuna.journal``                         the profile's Optuna studies (default)
+``evaluation/<name>.json``                 an evaluation (:class:`.records.Evaluation`)
+``evaluation/runs/<group>/<run>.npz``      one run's trajectories and record
+``table-<case>-<source>.{md,csv,json}``    one case's table (``nwnbook evaluate``)
+``table1.{md,csv,json}``                   Table 1 of the four cases (``reproduce``)
+``reproduce.json``                         cost and history of ``nwnbook reproduce``
+=========================================  ===========================================
 
 Examples
 --------

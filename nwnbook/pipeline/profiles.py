@@ -38,6 +38,7 @@ __all__ = [
 ]
 
 TUNING_SEEDS = tuple(range(100))
+"""Realisations of the tuning objective (never evaluated on)."""
 
 
 @dataclass(frozen=True)
@@ -84,7 +85,7 @@ class Profile:
     ) -> ExperimentConfig:
         """The run configuration of ``case`` in this profile.
 
-        The ``base`` preset (:func:`nwnbook.task.preset`) is resized to the profile's
+        The ``base`` preset (:func:`nwnbook.task.paper.preset`) is resized to the profile's
         network (and, for smoke, its training cap), then ``params`` (searched
         hyperparameters) override it. Tuning and evaluation both build their runs here,
         so they cannot drift apart.

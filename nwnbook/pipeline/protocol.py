@@ -45,6 +45,7 @@ __all__ = [
 ]
 
 SOURCES = ("best", "default", "paper")
+"""Where evaluated hyperparameters come from: the study's best trial, the defaults, the paper."""
 
 
 def resolve_params(
@@ -63,7 +64,7 @@ def resolve_params(
     params : dict
         Overrides of the base preset (empty for ``default`` and ``paper``).
     base : str
-        ``"default"`` or ``"paper"`` (:func:`nwnbook.task.preset`).
+        ``"default"`` or ``"paper"`` (:func:`nwnbook.task.paper.preset`).
     origin : dict
         ``source`` and, for ``best``, the study, storage, trial count and best value.
     """
@@ -118,7 +119,8 @@ def run_cached(
 ) -> Evaluation:
     """Run ``configs`` and save them as evaluation ``name``, or read it back.
 
-    An existing file is reused when it has this :data:`EVALUATION_FORMAT` and exactly
+    An existing file is reused when it has this
+    :data:`~nwnbook.pipeline.records.EVALUATION_FORMAT` and exactly
     these run configurations (unless ``force``). Trajectories are saved under
     ``layout.runs(source)``.
     """

@@ -81,7 +81,7 @@ class RunRecord:
     ----------
     config : ExperimentConfig
     metrics : dict
-        As in :attr:`nwnbook.task.ExperimentResult.metrics`.
+        As in :attr:`nwnbook.task.experiment.ExperimentResult.metrics`.
     wall_s, cpu_s : float
         Wall-clock and CPU seconds of the run.
     solver : str
@@ -123,7 +123,8 @@ class RunRecord:
         )
 
     def to_json(self) -> dict:
-        """Plain dictionary (the configuration as :meth:`ExperimentConfig.to_dict`)."""
+        """Plain dictionary (the configuration as
+        :meth:`~nwnbook.task.experiment.ExperimentConfig.to_dict`)."""
         return {
             "config": self.config.to_dict(),
             "metrics": self.metrics,

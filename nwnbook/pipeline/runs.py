@@ -1,8 +1,8 @@
 """Many runs at once: configurations over realisations, in parallel, as typed records.
 
 Realisations are seeds of the network, the electrodes and the input weights together
-(:meth:`ExperimentConfig.with_seed`). Seeds are split by purpose so that nothing is
-reported on the seeds it was chosen on:
+(:meth:`~nwnbook.task.experiment.ExperimentConfig.with_seed`). Seeds are split by purpose
+so that nothing is reported on the seeds it was chosen on:
 
 - :data:`nwnbook.pipeline.profiles.TUNING_SEEDS` (0-99) for the Optuna objective,
 - :data:`EXPLORATION_SEEDS` (100-199) for choosing defaults by hand,
@@ -29,7 +29,9 @@ from .records import RunRecord
 __all__ = ["EVALUATION_SEEDS", "EXPLORATION_SEEDS", "run_many"]
 
 EXPLORATION_SEEDS = tuple(range(100, 200))
+"""Realisations for choosing defaults by hand (never reported)."""
 EVALUATION_SEEDS = tuple(range(1000, 1100))
+"""Realisations of every reported number (never used to choose anything)."""
 
 
 def _worker(job: tuple[ExperimentConfig, str | None]) -> RunRecord:
@@ -63,7 +65,8 @@ def run_many(
     progress : bool
         tqdm bar over the runs.
     save_dir : path, optional
-        Also save each run's trajectories and record there (:func:`run_file`, ``.npz``).
+        Also save each run's trajectories and record there
+        (:func:`~nwnbook.pipeline.layout.run_file`, ``.npz``).
     """
     from tqdm import tqdm
 

@@ -23,8 +23,9 @@ Search spaces are data (:data:`SPACES`):
 ``smoke``
     Tiny ranges for tests.
 
-Storage: the profile's journal file (:attr:`ResultsLayout.journal`) by default, or any Optuna
-storage URL (``sqlite:///...``, ``postgresql://user@host/db``) so that workers on
+Storage: the profile's journal file
+(:attr:`~nwnbook.pipeline.layout.ResultsLayout.journal`) by default, or any Optuna storage
+URL (``sqlite:///...``, ``postgresql://user@host/db``) so that workers on
 several machines join one study. A study runs until it holds the requested number of
 *finished* trials; rerunning the same command continues it, and trials that finished
 before an interruption are kept. Local workers (``workers``) split the remaining trials
@@ -287,10 +288,10 @@ def tune(
     trials : int, optional
         Finished trials wanted; default the profile's.
     profile : str
-        ``smoke``, ``quick`` or ``paper`` (:mod:`nwnbook.profiles`).
+        ``smoke``, ``quick`` or ``paper`` (:mod:`nwnbook.pipeline.profiles`).
     storage : str, optional
         Optuna storage URL or journal file; default the profile's journal
-        (:attr:`ResultsLayout.journal`).
+        (:attr:`~nwnbook.pipeline.layout.ResultsLayout.journal`).
     name : str, optional
         Study name; default :func:`study_name`.
     space : str, optional

@@ -71,7 +71,7 @@ __all__ = [
 METHODS = ("nonvn", "vn")
 """The two readouts: all node voltages once per input (non-VN); virtual nodes (VN)."""
 NRMSE_DIVERGED = 2.0
-"""NRMSE given to a diverged run: above any bounded prediction's (|u| <= 2 max|u_train|)."""
+"""NRMSE given to a diverged run: above any bounded prediction's (``|u| <= 2 max|u_train|``)."""
 
 _CALIBRATION_OFFSET = 3000  # steps between the true window and the unrelated true window
 _DEFAULT_SERIES = MackeyGlass(tau=18)

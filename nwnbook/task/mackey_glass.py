@@ -2,8 +2,8 @@
 
 Paper Eq. 2 (:eq:`eq-mackey-glass` in the book's model page) with ``beta = 0.2``,
 ``gamma = 0.1``, ``p = 10``: the unit-step Euler discretisation of
-the Mackey–Glass delay differential equation [Mackey & Glass 1977], the standard
-reservoir-computing benchmark [Jaeger & Haas 2004]. The paper initialises it with "a
+the Mackey–Glass delay differential equation [1]_, the standard reservoir-computing
+benchmark [2]_. The paper initialises it with "a
 fixed sequence of 18 values" (``tau = 21`` needs 22); here the history
 ``y[0..tau]`` is a constant (default 1.2), the first ``washout`` (default 100) values
 after it are discarded. :class:`MackeyGlass` is a series source
