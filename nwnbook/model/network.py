@@ -203,6 +203,13 @@ class NanowireNetwork:
         ----------
         adjacency : array_like, shape (N, N)
             Symmetric; the diagonal must be zero.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> a = np.array([[0, 1, 1], [1, 0, 0], [1, 0, 0]])
+        >>> NanowireNetwork.from_adjacency(a).edges.tolist()
+        [[0, 1], [0, 2]]
         """
         a = np.asarray(adjacency)
         if a.ndim != 2 or a.shape[0] != a.shape[1]:
@@ -410,6 +417,12 @@ def drop_wires(n_wires: int, seed: int, drop: WireDrop | None = None) -> Nanowir
         Seed of :func:`numpy.random.default_rng`.
     drop : WireDrop, optional
         Geometry; default :meth:`WireDrop.for_nodes` of ``n_wires``.
+
+    Examples
+    --------
+    >>> net = drop_wires(100, seed=0)
+    >>> net.n_nodes <= 100, net.source
+    (True, 'wire-drop')
     """
     check_int("n_wires", n_wires, low=2)
     check_int("seed", seed, low=0)
@@ -499,6 +512,14 @@ def paper_network(
         Relative tolerance on ``edge_target`` (default 0.03).
     max_attempts : int
         Sub-seeds tried before giving up.
+
+    Examples
+    --------
+    >>> net = paper_network(seed=0)
+    >>> net.n_nodes, abs(net.n_edges / PAPER_EDGES - 1) <= 0.03
+    (500, True)
+    >>> paper_network(seed=1, n_nodes=60).n_nodes
+    60
     """
     check_int("n_nodes", n_nodes, low=10)
     check_int("seed", seed, low=0)

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import NwnbookError
+from ..errors import NwnbookError, check_int, check_real
 
 __all__ = ["InputMap", "InputScheme", "Normaliser", "make_input_map"]
 
@@ -62,12 +62,7 @@ class InputScheme:
                 f"InputScheme.normalisation must be one of {NORMALISATIONS}, "
                 f"got {self.normalisation!r}"
             )
-        if not (
-            isinstance(self.alpha, (int, float))
-            and math.isfinite(self.alpha)
-            and 0 < self.alpha <= 100
-        ):
-            raise NwnbookError(f"InputScheme.alpha must lie in (0, 100] V, got {self.alpha!r}")
+        check_real("InputScheme.alpha", self.alpha, 0, 100, low_open=True, unit="V")
 
 
 @dataclass(frozen=True)
@@ -118,9 +113,17 @@ class InputMap:
 
 
 def make_input_map(scheme: InputScheme, n_inputs: int, seed: int) -> InputMap:
-    """Seeded input weights and biases of ``scheme`` for ``n_inputs`` electrodes."""
-    if isinstance(n_inputs, bool) or not isinstance(n_inputs, (int, np.integer)) or n_inputs < 1:
-        raise NwnbookError(f"n_inputs must be an integer >= 1, got {n_inputs!r}")
+    """Seeded input weights and biases of ``scheme`` for ``n_inputs`` electrodes.
+
+    Examples
+    --------
+    >>> imap = make_input_map(InputScheme("weighted", alpha=1.0), n_inputs=3, seed=0)
+    >>> imap.voltages(0.5).shape, bool(((abs(imap.bias) >= 2.5) & (abs(imap.bias) <= 5)).all())
+    ((3,), True)
+    >>> make_input_map(InputScheme("uniform", alpha=0.2), 3, seed=0).voltages(1.0)
+    array([0.2, 0.2, 0.2])
+    """
+    check_int("n_inputs", n_inputs, low=1)
     a = float(scheme.alpha)
     if scheme.kind == "uniform":
         return InputMap(np.full(n_inputs, a), np.zeros(n_inputs), scheme, seed)

@@ -197,6 +197,11 @@ def lyapunov_exponent(
     long orbit and renormalised every 10 steps; the exponent is the mean log growth.
     Measured: ~0.0088 (tau 18) and ~0.0100 (tau 21) per step, i.e. Lyapunov times of
     ~113 and ~100 steps.
+
+    Examples
+    --------
+    >>> round(lyapunov_exponent(MackeyGlass(tau=18)), 4)
+    0.0088
     """
     p = params or MackeyGlass(**kw)
     check_int("n_steps (for a stable estimate)", n_steps, low=1000)

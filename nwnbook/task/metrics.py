@@ -145,7 +145,17 @@ def normalised_psd(y: np.ndarray, nperseg: int = PSD_NPERSEG) -> tuple[np.ndarra
 
 
 def js_distance(y_true: np.ndarray, y_pred: np.ndarray, nperseg: int = PSD_NPERSEG) -> float:
-    """Jensen–Shannon distance between the normalised PSDs (natural log); JS_MAX if constant."""
+    """Jensen–Shannon distance between the normalised PSDs (natural log); JS_MAX if constant.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(500)
+    >>> js_distance(np.sin(0.3 * t), np.sin(0.3 * t + 1.0)) < 0.01   # a phase shift: ~0
+    True
+    >>> js_distance(np.sin(0.3 * t), np.zeros(500)) == JS_MAX       # no spectrum at all
+    True
+    """
     t, p = _pair(y_true, y_pred)
     _, pt = normalised_psd(t, nperseg)
     _, pp = normalised_psd(p, nperseg)
@@ -155,7 +165,15 @@ def js_distance(y_true: np.ndarray, y_pred: np.ndarray, nperseg: int = PSD_NPERS
 
 
 def valid_prediction_time(y_true: np.ndarray, y_pred: np.ndarray, threshold: float = 0.2) -> int:
-    """Steps before ``|y_pred - y_true| / range(y_true)`` first exceeds ``threshold``."""
+    """Steps before ``|y_pred - y_true| / range(y_true)`` first exceeds ``threshold``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> y = np.linspace(0, 1, 10)
+    >>> valid_prediction_time(y, y + np.linspace(0, 0.5, 10))  # error 0.5 k / 9 > 0.2 from k = 4
+    4
+    """
     t, p = _pair(y_true, y_pred)
     if not (0 < threshold < 10):
         raise NwnbookError(f"threshold must lie in (0, 10), got {threshold!r}")

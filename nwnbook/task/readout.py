@@ -1,13 +1,9 @@
 """Readout features (non-VN and virtual nodes) and the ridge readout with a skip connection.
 
-Paper Eq. 3–4: the prediction is ``y_hat(t) = W_out r(t) + u(t)``, so the readout learns
-the residual ``y(t) - u(t)``, with
-
-.. math::
-
-    W_\\mathrm{out} = Y R^\\top (R R^\\top + \\lambda I)^{-1}
-
-for features ``R`` (d x N) and residual targets ``Y`` (1 x N). It is solved from the
+Paper Eq. 3 (:eq:`eq-readout`): the prediction adds a skip connection to a linear
+readout of the features, so the readout learns the residual ``y(t) - u(t)``; paper
+Eq. 4 (:eq:`eq-ridge`) gives ``W_out`` by ridge regression for features ``R`` (d x N)
+and residual targets ``Y`` (1 x N). It is solved from the
 normal equations by a Cholesky factorisation (``d <= N``) or in its dual form
 ``Y (R^T R + lambda I)^{-1} R^T`` (``d > N``, e.g. 20 virtual nodes x 452 readout
 nodes from 1,000 samples); never with an explicit inverse. When the system is not
@@ -59,6 +55,15 @@ def vn_features(voltages: np.ndarray, n_virtual: int) -> np.ndarray:
     numpy.ndarray, shape (S, n_virtual * R)
         Row ``m`` holds sub-steps ``0..n_virtual-1`` of input ``m``, node-major within
         each sub-step.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> v = np.arange(12.0).reshape(6, 2)   # 3 inputs x 2 sub-steps, 2 readout nodes
+    >>> vn_features(v, n_virtual=2)
+    array([[ 0.,  1.,  2.,  3.],
+           [ 4.,  5.,  6.,  7.],
+           [ 8.,  9., 10., 11.]])
     """
     v = np.asarray(voltages)
     if v.ndim != 2 or v.shape[0] % n_virtual:
@@ -107,6 +112,21 @@ def fit_ridge(
         ``lambda`` >= 0 (0 only if the system is well posed).
     bias : bool
         Fit an unpenalised intercept (by centring).
+
+    Notes
+    -----
+    Paper Eq. 4 (:eq:`eq-ridge`) on the residual ``targets - skip``: the prediction of
+    Eq. 3 (:eq:`eq-readout`) is then ``features @ W_out + skip``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> x = np.random.default_rng(0).standard_normal((200, 3))
+    >>> u = np.zeros(200)
+    >>> y = x @ np.array([1.0, -2.0, 0.5]) + u
+    >>> fit = fit_ridge(x, y, skip=u, ridge=1e-9)
+    >>> fit.weights.round(6), fit.solver
+    (array([ 1. , -2. ,  0.5]), 'cholesky-primal')
     """
     x = np.asarray(features, dtype=np.float64)
     y = np.asarray(targets, dtype=np.float64) - np.asarray(skip, dtype=np.float64)
