@@ -25,7 +25,6 @@ the teacher-forced part of the series only.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
