@@ -179,3 +179,13 @@ def test_the_metric_windows_are_parameters():
 def test_any_integer_delay_runs():
     r = run_experiment(ExperimentConfig("nonvn", 30, **{**SMALL, "horizon": 100}))
     assert r.config.series.tau == 30 and np.isfinite(r.metrics["accuracy_100"])
+
+
+def test_an_ode_sampled_at_a_fixed_step_is_a_series_source_too():
+    from nwnbook.task.flows import Lorenz63
+
+    cfg = replace(preset("nonvn", Lorenz63(dt=0.02)), **{**SMALL, "horizon": 100})
+    r = run_experiment(cfg)
+    assert np.isfinite(r.metrics["accuracy_100"])
+    assert r.metrics["lyapunov_exponent"] == pytest.approx(0.9056 * 0.02)
+    assert ExperimentConfig.from_dict(json.loads(json.dumps(cfg.to_dict()))) == cfg

@@ -52,3 +52,21 @@ def test_bad_parameters_are_refused_by_name(kwargs, name):
 def test_too_short_series_is_refused():
     with pytest.raises(ValueError, match="n_steps"):
         mackey_glass(1)
+
+
+def test_every_registered_series_source_round_trips_through_json():
+    from nwnbook.task.series import SOURCES, SeriesSource, series_from_dict
+
+    for kind, cls in SOURCES.items():
+        src = cls()
+        assert isinstance(src, SeriesSource) and src.kind == kind
+        assert series_from_dict(src.to_dict()) == src
+
+
+def test_an_unknown_series_kind_is_refused_by_name():
+    import pytest
+
+    from nwnbook.task.series import series_from_dict
+
+    with pytest.raises(ValueError, match="series kind must be one of"):
+        series_from_dict({"kind": "henon"})
