@@ -54,7 +54,7 @@ from ..errors import NwnbookError, check_int, check_real
 from ..model import JunctionParams, NanowireNetwork, Record, Simulator, SolverOptions
 from ..model.electrodes import choose_electrodes, free_nodes, n_free
 from ..model.network import paper_network
-from .inputs import InputScheme, Normaliser, make_input_map
+from .inputs import InputMap, InputScheme, Normaliser, make_input_map
 from .mackey_glass import MackeyGlass
 from .metrics import JS_MAX, floors, js_distance, metric_key, nrmse, valid_prediction_time
 from .readout import fit_ridge, select_readout_nodes, vn_features
@@ -294,6 +294,76 @@ class _Diverged(Exception):
     pass
 
 
+@dataclass(frozen=True)
+class _Drive:
+    """What a run feeds the network: realisation, readout nodes, input map and series."""
+
+    network: NanowireNetwork
+    inputs: np.ndarray
+    ground: np.ndarray
+    nodes: np.ndarray
+    input_map: InputMap
+    y: np.ndarray
+    u: np.ndarray
+    normaliser: Normaliser
+    m_total: int
+
+
+def _drive(c: ExperimentConfig, network: NanowireNetwork | None) -> _Drive:
+    """The realisation of ``c`` (network, electrodes, readout nodes, input weights) and
+    its normalised series: teacher-forced part, autonomous window, calibration window."""
+    net = network or paper_network(c.network_seed, n_nodes=c.n_nodes)
+    inputs, ground = choose_electrodes(net.n_nodes, c.n_inputs, c.electrode_seed, c.n_ground)
+    free = free_nodes(net.n_nodes, inputs, ground)
+    if c.method == "vn":
+        nodes = select_readout_nodes(free, c.n_readout, seed=c.electrode_seed)
+    elif c.nonvn_nodes is not None:
+        nodes = select_readout_nodes(free, c.nonvn_nodes, seed=c.electrode_seed)
+    else:
+        nodes = free
+    imap = make_input_map(
+        InputScheme(c.scheme, c.alpha, c.normalisation), c.n_inputs, c.weight_seed
+    )
+    m_total = c.washout + c.t_train + 1
+    y = c.series.generate(m_total + c.horizon + _CALIBRATION_OFFSET + c.horizon)
+    norm = Normaliser.fit(y[:m_total], c.normalisation)
+    return _Drive(net, inputs, ground, nodes, imap, y, norm.forward(y), norm, m_total)
+
+
+def _autonomous(c, sim, readout, first_features, d: _Drive, record, progress):
+    """The closed loop from the first autonomous value: predictions (normalised units,
+    ``c.horizon`` of them), the step of a divergence (or None) and the simulated run."""
+    u, m_total = d.u, d.m_total
+    bound = c.divergence_bound * float(np.max(np.abs(u[:m_total])))
+    preds = [float(readout.predict(first_features, u[m_total - 1]))]
+    diverged_at = None if (math.isfinite(preds[0]) and abs(preds[0]) <= bound) else 0
+
+    def feedback(k: int, voltages: np.ndarray) -> np.ndarray:
+        nxt = float(readout.predict(vn_features(voltages, c.substeps)[0], preds[-1]))
+        if not (math.isfinite(nxt) and abs(nxt) <= bound):
+            raise _Diverged
+        preds.append(nxt)
+        return d.input_map.voltages(nxt)
+
+    closed = None
+    if diverged_at is None:
+        try:
+            closed = sim.run_closed_loop(
+                d.input_map.voltages(preds[0]),
+                c.horizon,
+                feedback,
+                substeps=c.substeps,
+                record=record,
+                progress=progress,
+            )
+        except _Diverged:
+            diverged_at = len(preds)
+    if diverged_at is not None:
+        last = preds[-1] if (math.isfinite(preds[-1]) and abs(preds[-1]) <= bound) else 0.0
+        preds = preds[:diverged_at] + [last] * (c.horizon - diverged_at)
+    return np.array(preds[: c.horizon]), diverged_at, closed
+
+
 def run_experiment(
     config: ExperimentConfig,
     network: NanowireNetwork | None = None,
@@ -315,69 +385,27 @@ def run_experiment(
     """
     c = config
     t_start = time.perf_counter()
-    net = network or paper_network(c.network_seed, n_nodes=c.n_nodes)
-    inputs, ground = choose_electrodes(net.n_nodes, c.n_inputs, c.electrode_seed, c.n_ground)
-    free = free_nodes(net.n_nodes, inputs, ground)
-    if c.method == "vn":
-        nodes = select_readout_nodes(free, c.n_readout, seed=c.electrode_seed)
-    elif c.nonvn_nodes is not None:
-        nodes = select_readout_nodes(free, c.nonvn_nodes, seed=c.electrode_seed)
-    else:
-        nodes = free
-    imap = make_input_map(
-        InputScheme(c.scheme, c.alpha, c.normalisation), c.n_inputs, c.weight_seed
-    )
-    m_total = c.washout + c.t_train + 1
-    y = c.series.generate(m_total + c.horizon + _CALIBRATION_OFFSET + c.horizon)
-    norm = Normaliser.fit(y[:m_total], c.normalisation)
-    u = norm.forward(y)
+    d = _drive(c, network)
+    u, y, m_total = d.u, d.y, d.m_total
 
-    sim = Simulator(net, inputs, ground, c.sim_dt, params=params, solver=solver)
-    record = Record(nodes=tuple(int(k) for k in nodes))
+    sim = Simulator(d.network, d.inputs, d.ground, c.sim_dt, params=params, solver=solver)
+    record = Record(nodes=tuple(int(k) for k in d.nodes))
     teacher = sim.run(
-        imap.voltages(u[:m_total]), substeps=c.substeps, record=record, progress=progress
+        d.input_map.voltages(u[:m_total]), substeps=c.substeps, record=record, progress=progress
     )
-
-    def features(voltages: np.ndarray) -> np.ndarray:
-        return vn_features(voltages, c.substeps)
-
-    feats = features(teacher.node_voltages)
+    feats = vn_features(teacher.node_voltages, c.substeps)
     rows = slice(c.washout, m_total - 1)
     readout = fit_ridge(feats[rows], u[c.washout + 1 : m_total], u[rows], c.ridge, bias=c.bias)
     train_pred_u = readout.predict(feats[rows], u[rows])
 
-    bound = c.divergence_bound * float(np.max(np.abs(u[:m_total])))
-    preds = [float(readout.predict(feats[m_total - 1], u[m_total - 1]))]
-    diverged_at = None if (math.isfinite(preds[0]) and abs(preds[0]) <= bound) else 0
-
-    def feedback(k: int, voltages: np.ndarray) -> np.ndarray:
-        nxt = float(readout.predict(features(voltages)[0], preds[-1]))
-        if not (math.isfinite(nxt) and abs(nxt) <= bound):
-            raise _Diverged
-        preds.append(nxt)
-        return imap.voltages(nxt)
-
-    closed = None
-    if diverged_at is None:
-        try:
-            closed = sim.run_closed_loop(
-                imap.voltages(preds[0]),
-                c.horizon,
-                feedback,
-                substeps=c.substeps,
-                record=record,
-                progress=progress,
-            )
-        except _Diverged:
-            diverged_at = len(preds)
-    if diverged_at is not None:
-        last = preds[-1] if (math.isfinite(preds[-1]) and abs(preds[-1]) <= bound) else 0.0
-        preds = preds[:diverged_at] + [last] * (c.horizon - diverged_at)
-    y_pred = norm.inverse(np.array(preds[: c.horizon]))
+    preds, diverged_at, closed = _autonomous(
+        c, sim, readout, feats[m_total - 1], d, record, progress
+    )
+    y_pred = d.normaliser.inverse(preds)
     y_true = y[m_total : m_total + c.horizon]
     y_other = y[m_total + c.horizon + _CALIBRATION_OFFSET :][: c.horizon]
     y_train_true = y[c.washout + 1 : m_total]
-    y_train_pred = norm.inverse(train_pred_u)
+    y_train_pred = d.normaliser.inverse(train_pred_u)
 
     metrics = _metrics(
         c,
@@ -394,15 +422,15 @@ def run_experiment(
         [teacher.iterations, closed.iterations if closed is not None else []]
     )
     info = {
-        "network": net.summary(),
-        "inputs": inputs.tolist(),
-        "ground": ground.tolist(),
-        "readout_nodes": int(nodes.size),
+        "network": d.network.summary(),
+        "inputs": d.inputs.tolist(),
+        "ground": d.ground.tolist(),
+        "readout_nodes": int(d.nodes.size),
         "n_features": int(feats.shape[1]),
         "ridge_solver": readout.solver,
-        "input_weights": imap.weights.tolist(),
-        "input_bias": imap.bias.tolist(),
-        "normaliser": {"mean": norm.mean, "scale": norm.scale},
+        "input_weights": d.input_map.weights.tolist(),
+        "input_bias": d.input_map.bias.tolist(),
+        "normaliser": {"mean": d.normaliser.mean, "scale": d.normaliser.scale},
         "series_mean": float(y.mean()),
         "simulated_steps": int(sim.steps_done),
         "solver": sim.mode,
