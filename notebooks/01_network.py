@@ -22,17 +22,15 @@
 # paper's 500-node network.
 
 # %% tags=["remove-cell"]
-import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.collections import LineCollection
-from matplotlib.colors import LogNorm
 from myst_nb import glue
 
 from nwnbook import JunctionParams, Record, Simulator, choose_electrodes, paper_network
-from nwnbook.book import chapter_setup
-from nwnbook.inputs import InputScheme, Normaliser, make_input_map
-from nwnbook.mackey_glass import MackeyGlass, mackey_glass
-from nwnbook.network import PAPER_DEGREE_SD, PAPER_EDGES, PAPER_NODES
+from nwnbook.model.network import PAPER_DEGREE_SD, PAPER_EDGES, PAPER_NODES
+from nwnbook.report import figures
+from nwnbook.report.style import chapter_setup, glue_figure
+from nwnbook.task.inputs import InputScheme, Normaliser, make_input_map
+from nwnbook.task.mackey_glass import MackeyGlass
 
 PROFILE, _ = chapter_setup()
 
@@ -49,13 +47,7 @@ net = paper_network(seed=1, n_nodes=100)
 net.summary()
 
 # %% tags=["hide-input"]
-fig, ax = plt.subplots(figsize=(5.2, 5.2))
-ax.add_collection(LineCollection(net.wire_ends, colors="0.35", linewidths=0.8))
-ax.scatter(*net.junction_xy.T, s=4, color="tab:orange", zorder=3, label="junctions")
-ax.set(xlim=(0, net.box_um), ylim=(0, net.box_um), xlabel="x (µm)", ylabel="y (µm)", aspect="equal")
-ax.legend(loc="upper right", fontsize=8)
-glue("fig-wire-drop", fig, display=False)
-plt.close(fig)
+glue_figure("fig-wire-drop", figures.wire_drop(net))
 glue("n100-edges", net.n_edges, display=False)
 
 # %% [markdown]
@@ -81,7 +73,7 @@ glue("n100-edges", net.n_edges, display=False)
 dt = 0.05  # s per input value (non-VN)
 steps_on, steps_off = 20_000, 200  # 1000 s of drive, then 10 s at 0 V
 inputs, ground = choose_electrodes(net.n_nodes, 5, seed=1)
-y = mackey_glass(steps_on, MackeyGlass(tau=18)).raw
+y = MackeyGlass(tau=18).generate(steps_on)
 u = Normaliser.fit(y, "centred").forward(y)
 imap = make_input_map(InputScheme("uniform", alpha=1.0), len(inputs), seed=1)
 drive = np.vstack([imap.voltages(u), np.zeros((steps_off, len(inputs)))])
@@ -90,41 +82,14 @@ run = sim.run(drive, record=Record(nodes=None, conductance=True), progress=False
 g = run.conductance  # (S, E) junction conductances (S)
 
 # %% tags=["hide-input"]
-params = JunctionParams()
-g_off, g_on = params.g_off, params.g_on
-threshold = 10 * g_off
+threshold = 10 * JunctionParams().g_off  # visualisation threshold (S)
 snapshots = {
     "2 s before the drop": steps_on - round(2.0 / dt),
     "0.05 s after": steps_on + round(0.05 / dt),
     "0.2 s after": steps_on + round(0.2 / dt),
 }
-xy = net.wire_centres
-segments = xy[net.edges]
-norm = LogNorm(vmin=g_off, vmax=g_on)
-fig, axes = plt.subplots(1, 3, figsize=(13, 4.4), constrained_layout=True)
-for ax, (title, k) in zip(axes, snapshots.items(), strict=True):
-    gk = g[k]
-    low = gk < threshold
-    ax.add_collection(
-        LineCollection(segments[low], colors="0.75", linewidths=0.5, linestyles="dashed")
-    )
-    lc = LineCollection(segments[~low], cmap="viridis", norm=norm, linewidths=1.6)
-    lc.set_array(gk[~low])
-    ax.add_collection(lc)
-    ax.scatter(*xy.T, s=10, color="0.2", zorder=3)
-    ax.scatter(*xy[inputs].T, s=40, color="red", zorder=4, label="inputs")
-    ax.scatter(*xy[ground].T, s=40, color="green", zorder=4, label="ground")
-    ax.set(
-        title=f"{title}: {np.sum(~low)} above threshold",
-        aspect="equal",
-        xticks=[],
-        yticks=[],
-    )
-    ax.autoscale()
-axes[0].legend(loc="lower left", fontsize=8)
-fig.colorbar(lc, ax=axes, label="junction conductance (S)", shrink=0.85)
-glue("fig-network-graph", fig, display=False)
-plt.close(fig)
+fig = figures.conductance_snapshots(net, g, snapshots, inputs, ground, threshold)
+glue_figure("fig-network-graph", fig)
 glue("graph-threshold", f"{threshold:.1e}", display=False)
 
 # %% [markdown]
@@ -169,15 +134,7 @@ glue("paper-degree-mean", f"{2 * PAPER_EDGES / PAPER_NODES:.1f}", display=False)
 glue("paper-degree-sd", f"{PAPER_DEGREE_SD:.1f}", display=False)
 glue("gen-degree-sd", f"{stats[:, 2].mean():.1f}", display=False)
 glue("n-networks", n_networks, display=False)
-fig, ax = plt.subplots(figsize=(6.5, 3.4))
-bins = np.arange(0, 101, 4)
-for n in nets:
-    ax.hist(n.degrees, bins=bins, histtype="step", color="tab:blue", alpha=0.35)
-ax.axvline(2 * PAPER_EDGES / PAPER_NODES, color="k", ls="--", label="paper mean degree")
-ax.set(xlabel="degree (junctions per wire)", ylabel="wires")
-ax.legend()
-glue("fig-degrees", fig, display=False)
-plt.close(fig)
+glue_figure("fig-degrees", figures.degree_histograms(nets))
 
 # %% [markdown]
 # ```{glue:figure} fig-degrees

@@ -22,15 +22,15 @@
 # network conductance decays over about 0.4 s. This chapter repeats that experiment.
 
 # %% tags=["remove-cell"]
-import matplotlib.pyplot as plt
 import numpy as np
 from myst_nb import glue
 
 from nwnbook import JunctionParams, Record, Simulator, choose_electrodes, paper_network
-from nwnbook.book import chapter_setup
-from nwnbook.inputs import InputScheme, Normaliser, make_input_map
-from nwnbook.mackey_glass import MackeyGlass, mackey_glass
-from nwnbook.metrics import decay_time
+from nwnbook.report import figures
+from nwnbook.report.style import chapter_setup, glue_figure
+from nwnbook.task.inputs import InputScheme, Normaliser, make_input_map
+from nwnbook.task.mackey_glass import MackeyGlass
+from nwnbook.task.metrics import decay_time
 
 PROFILE, _ = chapter_setup()
 
@@ -46,7 +46,7 @@ PROFILE, _ = chapter_setup()
 dt = 0.05  # s per input value
 net = paper_network(seed=0, n_nodes=PROFILE.n_nodes)
 inputs, ground = choose_electrodes(net.n_nodes, PROFILE.n_inputs, seed=0)
-y = mackey_glass(20_000, MackeyGlass(tau=18)).raw  # 1000 s of drive
+y = MackeyGlass(tau=18).generate(20_000)  # 1000 s of drive
 u = Normaliser.fit(y, "centred").forward(y)
 imap = make_input_map(InputScheme("uniform", alpha=1.0), len(inputs), seed=0)
 drive = imap.voltages(u)  # (20000, K) volts
@@ -80,27 +80,10 @@ stop_at_zero = decay_run(JunctionParams(decay_stops_at_zero=True))
 
 # %% tags=["hide-input"]
 glue("mem-nodes", net.n_nodes, display=False)
-t_on = (np.arange(-300, 0) + 1) * dt  # s; 0 = the end of the last driven step
-t_off = (np.arange(off.shape[0]) + 1) * fine_dt
-fig, ax = plt.subplots(figsize=(8, 3.8))
-ax.plot(t_on, drive[-300:, 0], color="tab:blue", lw=0.8)
-ax.plot([0, 0, 10], [drive[-1, 0], 0, 0], color="tab:blue", lw=0.8)
-ax.set(xlabel="time relative to the drop (s)", ylabel="input voltage (V)")
-ax.yaxis.label.set_color("tab:blue")
-ax2 = ax.twinx()
-ax2.plot(t_on, last.network_conductance, color="tab:orange", lw=1.2)
-ax2.plot(t_off, published, color="tab:orange", lw=1.2)
-ax2.set_ylabel("network conductance (S)", color="tab:orange")
-inset = ax.inset_axes([0.64, 0.52, 0.33, 0.4])
-zoom = t_off <= 0.5
-inset.semilogy(t_off[zoom], published[zoom], color="tab:orange", label="published")
-inset.semilogy(t_off[zoom], stop_at_zero[zoom], "--", color="tab:red", lw=1, label="stop at 0")
-inset.axvline(0.4, color="0.4", ls=":", lw=1)
-inset.set_title("first 0.5 s (paper: ~0.4 s)", fontsize=8)
-inset.tick_params(labelsize=7)
-inset.legend(fontsize=6, loc="upper right")
-glue("fig-decay", fig, display=False)
-plt.close(fig)
+fig = figures.conductance_decay(
+    drive[-300:, 0], last.network_conductance, dt, published, stop_at_zero, fine_dt
+)
+glue_figure("fig-decay", fig)
 
 # %% [markdown]
 # ```{glue:figure} fig-decay
@@ -115,7 +98,7 @@ plt.close(fig)
 #
 # The decay time is measured from the drop: the time until the conductance has covered
 # 50 %, 90 % and 99 % of its fall from its value in the last driven step to the settled
-# value 10 s later (`nwnbook.metrics.decay_time`, resolution 5 ms).
+# value 10 s later (`nwnbook.task.metrics.decay_time`, resolution 5 ms).
 
 # %%
 rows = []

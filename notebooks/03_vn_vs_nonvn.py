@@ -30,23 +30,16 @@
 # electrodes and input weights) that were never used for tuning.
 
 # %% tags=["remove-cell"]
-import matplotlib.pyplot as plt
-import numpy as np
 from IPython.display import Markdown, display
 from myst_nb import glue
 
-from nwnbook.book import LABEL, chapter_setup
-from nwnbook.protocol import (
-    CASES,
-    PAPER_TABLE1,
-    load_evaluation,
-    median_run,
-    reproduce,
-    table_markdown,
-    table_rows,
-)
+from nwnbook.pipeline.protocol import load_evaluation, reproduce
+from nwnbook.pipeline.tables import format_pm, table_markdown, table_rows
+from nwnbook.report import figures
+from nwnbook.report.style import chapter_setup, glue_figure
+from nwnbook.task.paper import CASES, PAPER_TABLE1, Case
 
-PROFILE, RESULTS = chapter_setup()
+PROFILE, LAYOUT = chapter_setup()
 
 # %% [markdown]
 # `reproduce` runs (or, when its results exist, reads) the whole protocol of the
@@ -58,11 +51,11 @@ PROFILE, RESULTS = chapter_setup()
 # `paper`); `make book` runs it before building.
 
 # %%
-record = reproduce(PROFILE.name, results=RESULTS, progress=False)
+reproduce(PROFILE.name, results=LAYOUT.root, progress=False)
 evaluations = {
-    (m, t, s): load_evaluation(m, t, PROFILE.name, s, results=RESULTS)
-    for m, t in CASES
-    for s in ("best", "default")
+    (case, source): load_evaluation(case, PROFILE.name, source, results=LAYOUT.root)
+    for case in CASES
+    for source in ("best", "default")
 }
 
 # %% tags=["remove-cell"]
@@ -77,34 +70,9 @@ glue("profile-eval", PROFILE.n_eval_seeds, display=False)
 
 # %% tags=["hide-input"]
 for method in ("vn", "nonvn"):
-    fig, axes = plt.subplots(2, 1, figsize=(9, 5.2), constrained_layout=True)
-    for ax, tau in zip(axes, (18, 21), strict=True):
-        rec, run = median_run(evaluations[(method, tau, "best")], "accuracy_100", RESULTS)
-        n_show = 100
-        t_train = np.arange(-n_show, 0)
-        t_auto = np.arange(100)
-        ax.plot(t_train, run["y_train_true"][-n_show:], color="0.2", lw=1.2, label="true")
-        ax.plot(
-            t_train,
-            run["y_train_pred"][-n_show:],
-            color="tab:blue",
-            lw=1,
-            ls="-",
-            label="teacher-forced prediction",
-        )
-        ax.plot(t_auto, run["y_true"][:100], color="0.2", lw=1.2)
-        ax.plot(t_auto, run["y_pred"][:100], color="tab:red", lw=1.2, label="autonomous prediction")
-        ax.axvline(-0.5, color="k", ls="--", lw=1)
-        m = rec["metrics"]
-        ax.set(
-            title=f"{LABEL[method]}, τ = {tau}: realisation {rec['config']['network_seed']}, "
-            f"accuracy {m['accuracy_100']:.3f} (T = 100)",
-            ylabel="y",
-        )
-    axes[-1].set_xlabel("step relative to the switch to autonomy")
-    axes[0].legend(loc="lower left", fontsize=8, ncol=3)
-    glue(f"fig-timeseries-{method}", fig, display=False)
-    plt.close(fig)
+    best = [evaluations[(Case(method, tau), "best")] for tau in (18, 21)]
+    runs = [ev.load_run(ev.median_record("accuracy_100"), LAYOUT) for ev in best]
+    glue_figure(f"fig-timeseries-{method}", figures.training_and_autonomy(runs))
 
 # %% [markdown]
 # ```{glue:figure} fig-timeseries-vn
@@ -132,63 +100,18 @@ for method in ("vn", "nonvn"):
 # the last column counts them.
 
 # %%
-rows = table_rows([evaluations[(m, t, s)] for m, t in CASES for s in ("best", "default")])
+rows = table_rows([evaluations[(c, s)] for c in CASES for s in ("best", "default")])
 display(Markdown(table_markdown(rows, "table1")))
 
 # %% tags=["hide-input"]
-fig, ax = plt.subplots(figsize=(8.5, 3.8))
-for i, (method, tau) in enumerate(CASES):
-    for j, (source, color) in enumerate((("best", "tab:red"), ("default", "tab:blue"))):
-        ev = evaluations[(method, tau, source)]
-        acc = np.array([r["metrics"]["accuracy_100"] for r in ev["records"]])
-        x = i + (j - 0.5) * 0.22
-        ax.scatter(
-            np.full(acc.size, x),
-            np.clip(acc, 0, 1),
-            color=color,
-            s=18,
-            zorder=3,
-            label=source if i == 0 else None,
-        )
-        n_div = int(np.sum(acc < 0))
-        if n_div:
-            ax.annotate(
-                f"{n_div} diverged", (x, 0.0), fontsize=7, ha="center", va="bottom", rotation=90
-            )
-    mean, sd = PAPER_TABLE1[(method, tau)]["accuracy_100"]
-    ax.errorbar(
-        i + 0.33,
-        mean,
-        sd,
-        fmt="s",
-        color="k",
-        ms=5,
-        capsize=3,
-        label="paper (mean ± s.d.)" if i == 0 else None,
-    )
-    floor = evaluations[(method, tau, "best")]["summary"]["floor_mean_accuracy_100"]["mean"]
-    ax.hlines(
-        floor,
-        i - 0.4,
-        i + 0.4,
-        color="0.5",
-        ls=":",
-        label="floor: predict the training mean" if i == 0 else None,
-    )
-ax.set_xticks(range(len(CASES)), [f"{LABEL[m]}, τ = {t}" for m, t in CASES])
-ax.set(ylabel="autonomous accuracy (T = 100)", ylim=(0, 1.02))
-ax.legend(fontsize=8, loc="lower right")
-glue("fig-accuracy", fig, display=False)
-plt.close(fig)
-
-best = {(m, t): evaluations[(m, t, "best")]["summary"]["accuracy_100"] for m, t in CASES}
-for (m, t), s in best.items():
-    glue(f"acc-{m}-{t}", f"{s['mean']:.3f} ± {s['sd']:.3f}", display=False)
-    glue(
-        f"paper-acc-{m}-{t}",
-        "{:.3f} ± {:.3f}".format(*PAPER_TABLE1[(m, t)]["accuracy_100"]),
-        display=False,
-    )
+fig = figures.accuracy_by_case(
+    [evaluations[(c, "best")] for c in CASES], [evaluations[(c, "default")] for c in CASES]
+)
+glue_figure("fig-accuracy", fig)
+for c in CASES:
+    ours, paper = evaluations[(c, "best")].summary["accuracy_100"], PAPER_TABLE1[c]["accuracy_100"]
+    glue(f"acc-{c.method}-{c.tau}", ours.pm(3), display=False)
+    glue(f"paper-acc-{c.method}-{c.tau}", format_pm(*paper, 3), display=False)
 
 # %% [markdown]
 # ```{glue:figure} fig-accuracy

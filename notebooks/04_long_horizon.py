@@ -24,32 +24,21 @@
 # whose closed loop ran for 500 steps.
 
 # %% tags=["remove-cell"]
-import matplotlib.pyplot as plt
-import numpy as np
 from IPython.display import Markdown, display
 from myst_nb import glue
 
-from nwnbook.book import LABEL, chapter_setup
-from nwnbook.metrics import JS_MAX, delay_embed, normalised_psd, nrmse
-from nwnbook.protocol import (
-    CASES,
-    PAPER_LONG_HORIZON,
-    PAPER_TABLE1,
-    load_evaluation,
-    load_run,
-    median_run,
-    reproduce,
-    table_markdown,
-    table_rows,
-)
+from nwnbook.pipeline.protocol import load_evaluation, reproduce
+from nwnbook.pipeline.tables import format_pm, table_markdown, table_rows
+from nwnbook.report import figures
+from nwnbook.report.style import chapter_setup, glue_figure
+from nwnbook.task.metrics import JS_MAX
+from nwnbook.task.paper import CASES, PAPER_LONG_HORIZON, Case
 
-PROFILE, RESULTS = chapter_setup()
+PROFILE, LAYOUT = chapter_setup()
 
 # %%
-reproduce(PROFILE.name, results=RESULTS, progress=False)  # reads the results when they exist
-evaluations = {
-    (m, t): load_evaluation(m, t, PROFILE.name, "best", results=RESULTS) for m, t in CASES
-}
+reproduce(PROFILE.name, results=LAYOUT.root, progress=False)  # reads the results when they exist
+evaluations = {c: load_evaluation(c, PROFILE.name, "best", results=LAYOUT.root) for c in CASES}
 
 
 # %% [markdown]
@@ -62,23 +51,9 @@ evaluations = {
 
 # %% tags=["hide-input"]
 for method in ("vn", "nonvn"):
-    fig, axes = plt.subplots(1, 2, figsize=(9, 4.2), constrained_layout=True)
-    for ax, tau in zip(axes, (18, 21), strict=True):
-        rec, run = median_run(evaluations[(method, tau)], "nrmse_500", RESULTS)
-        true, pred = delay_embed(run["y_true"], lag=tau), delay_embed(run["y_pred"], lag=tau)
-        ax.plot(*true.T, color="0.6", lw=0.8, label="true")
-        ax.plot(*pred.T, color="tab:red", lw=0.8, label="predicted")
-        ax.set(
-            title=f"{LABEL[method]}, τ = {tau} (realisation {rec['config']['network_seed']}, "
-            f"NRMSE {rec['metrics']['nrmse_500']:.3f})",
-            xlabel="$y_n$",
-            ylabel=f"$y_{{n-{tau}}}$",
-            aspect="equal",
-        )
-        ax.title.set_fontsize(9)
-    axes[0].legend(fontsize=8, loc="lower right")
-    glue(f"fig-phase-{method}", fig, display=False)
-    plt.close(fig)
+    best = [evaluations[Case(method, tau)] for tau in (18, 21)]
+    runs = [ev.load_run(ev.median_record("nrmse_500"), LAYOUT) for ev in best]
+    glue_figure(f"fig-phase-{method}", figures.phase_portraits(runs))
 
 # %% [markdown]
 # ```{glue:figure} fig-phase-vn
@@ -98,29 +73,7 @@ for method in ("vn", "nonvn"):
 # true window and of every realisation's prediction.
 
 # %% tags=["hide-input"]
-fig, axes = plt.subplots(2, 2, figsize=(9.5, 6), sharex=True, constrained_layout=True)
-for ax, (method, tau) in zip(axes.T.ravel(), CASES, strict=True):
-    ev = evaluations[(method, tau)]
-    for k, rec in enumerate(ev["records"]):
-        run = load_run(ev, rec, RESULTS)
-        f, p = normalised_psd(run["y_pred"])
-        ax.semilogy(
-            f,
-            p,
-            color="tab:red",
-            lw=0.8,
-            alpha=0.6,
-            label="predicted (each realisation)" if k == 0 else None,
-        )
-    f, p = normalised_psd(run["y_true"])
-    ax.semilogy(f, p, color="k", lw=1.4, label="true")
-    ax.set(title=f"{LABEL[method]}, τ = {tau}", ylabel="normalised PSD")
-    ax.set_ylim(1e-7, 1)
-axes[1, 0].set_xlabel("frequency (cycles per step)")
-axes[1, 1].set_xlabel("frequency (cycles per step)")
-axes[0, 0].legend(fontsize=8)
-glue("fig-psd", fig, display=False)
-plt.close(fig)
+glue_figure("fig-psd", figures.spectra([evaluations[c] for c in CASES], LAYOUT))
 
 # %% [markdown]
 # ```{glue:figure} fig-psd
@@ -143,15 +96,12 @@ rows = table_rows([evaluations[c] for c in CASES])
 display(Markdown(table_markdown(rows, "long")))
 
 # %% tags=["remove-cell"]
-for (m, t), row in zip(CASES, rows, strict=True):
-    glue(f"js-{m}-{t}", f"{row['js_500_mean']:.3f} ± {row['js_500_sd']:.3f}", display=False)
-    glue(
-        f"paper-js-{m}-{t}",
-        "{:.3f} ± {:.3f}".format(*PAPER_LONG_HORIZON[(m, t)]["js_500"]),
-        display=False,
-    )
+for c in CASES:
+    ours, paper = evaluations[c].summary["js_500"], PAPER_LONG_HORIZON[c]["js_500"]
+    glue(f"js-{c.method}-{c.tau}", ours.pm(3), display=False)
+    glue(f"paper-js-{c.method}-{c.tau}", format_pm(*paper, 3), display=False)
 glue("js-max", f"{JS_MAX:.3f}", display=False)
-calibration = [row["js_500_calibration_mean"] for row in rows]
+calibration = [evaluations[c].summary["js_calibration_500"].mean for c in CASES]
 glue("cal-min", f"{min(calibration):.3f}", display=False)
 glue("cal-max", f"{max(calibration):.3f}", display=False)
 
@@ -175,48 +125,10 @@ glue("cal-max", f"{max(calibration):.3f}", display=False)
 # $T$ autonomous steps for every $T$, one line per evaluation realisation (a diverged
 # run's line ends where it was stopped), with the paper's two points. The top axis
 # counts Lyapunov times, $T \lambda_\max$, with the exponent computed by
-# `nwnbook.mackey_glass.lyapunov_exponent`.
+# `nwnbook.task.mackey_glass.lyapunov_exponent`.
 
 # %% tags=["hide-input"]
-horizons = np.arange(10, 501)
-fig, axes = plt.subplots(2, 2, figsize=(9.5, 6), sharex=True, sharey=True, constrained_layout=True)
-for ax, (method, tau) in zip(axes.T.ravel(), CASES, strict=True):
-    ev = evaluations[(method, tau)]
-    for rec in ev["records"]:
-        run = load_run(ev, rec, RESULTS)
-        stop = rec["metrics"]["diverged_at"] or 500
-        ts = horizons[horizons <= stop]
-        err = [nrmse(run["y_true"][:T], run["y_pred"][:T]) for T in ts]
-        ax.plot(ts, err, color="tab:red", lw=0.9, alpha=0.7)
-        if stop < 500:
-            ax.plot(ts[-1:], err[-1:], "x", color="k", ms=6)
-    paper = {
-        100: PAPER_TABLE1[(method, tau)]["nrmse_100"],
-        500: PAPER_LONG_HORIZON[(method, tau)]["nrmse_500"],
-    }
-    ax.errorbar(
-        list(paper),
-        [v[0] for v in paper.values()],
-        [v[1] for v in paper.values()],
-        fmt="s",
-        color="k",
-        capsize=3,
-        label="paper",
-    )
-    floor = 1 - ev["records"][0]["metrics"]["floor_mean_accuracy_500"]
-    ax.axhline(floor, color="0.5", ls=":", lw=1, label="predict the training mean (T = 500)")
-    lyap = ev["records"][0]["metrics"]["lyapunov_exponent"]
-    top = ax.secondary_xaxis("top", functions=(lambda t, k=lyap: t * k, lambda x, k=lyap: x / k))
-    top.set_xlabel("Lyapunov times", fontsize=8)
-    ax.set(title=f"{LABEL[method]}, τ = {tau}", ylim=(0, 0.6))
-    ax.title.set_fontsize(10)
-axes[1, 0].set_xlabel("horizon T (steps)")
-axes[1, 1].set_xlabel("horizon T (steps)")
-axes[0, 0].set_ylabel("NRMSE over the first T steps")
-axes[1, 0].set_ylabel("NRMSE over the first T steps")
-axes[0, 0].legend(fontsize=8, loc="upper left")
-glue("fig-horizon", fig, display=False)
-plt.close(fig)
+glue_figure("fig-horizon", figures.error_against_horizon([evaluations[c] for c in CASES], LAYOUT))
 
 # %% [markdown]
 # ```{glue:figure} fig-horizon

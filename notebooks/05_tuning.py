@@ -15,8 +15,8 @@
 # # Tuning
 #
 # The paper selects hyperparameters per (method, τ) by Bayesian optimisation with Optuna
-# {cite}`akiba2019optuna`. `nwnbook.tuning` runs one seeded TPE study per case. A trial
-# scores the mean closed-loop accuracy over T = 100 on the profile's *tuning*
+# {cite}`akiba2019optuna`. `nwnbook.pipeline.tuning` runs one seeded TPE study per case.
+# A trial scores the mean closed-loop accuracy over T = 100 on the profile's *tuning*
 # realisations (seeds 0, 1, 2, …), which are never used for the reported numbers; a
 # diverged run scores −1 and the trial still completes. The first trial of every study
 # is the hand-picked default, so tuning cannot report worse than the defaults on its own
@@ -31,27 +31,29 @@ import warnings
 from tqdm import TqdmWarning
 
 warnings.filterwarnings("ignore", category=TqdmWarning)  # optuna imports tqdm.auto
-import matplotlib.pyplot as plt
-import numpy as np
 import optuna
 from IPython.display import Markdown, display
 from myst_nb import glue
 from optuna.trial import TrialState
 
-from nwnbook.book import LABEL, chapter_setup
-from nwnbook.protocol import CASES, load_evaluation, reproduce
-from nwnbook.tuning import SPACES, make_storage, study_name
+from nwnbook.pipeline.protocol import load_evaluation, reproduce
+from nwnbook.pipeline.tuning import SPACES, make_storage, study_name
+from nwnbook.report import figures
+from nwnbook.report.style import LABEL, case_label, chapter_setup, glue_figure
+from nwnbook.report.tables import markdown_table
+from nwnbook.task.paper import CASES
 
-PROFILE, RESULTS = chapter_setup()
+PROFILE, LAYOUT = chapter_setup()
 
 # %%
-reproduce(PROFILE.name, results=RESULTS, progress=False)  # reads the results when they exist
-storage = make_storage(None, PROFILE, RESULTS)
+reproduce(PROFILE.name, results=LAYOUT.root, progress=False)  # reads the results when they exist
+storage = make_storage(None, LAYOUT)
 studies = {
-    (m, t): optuna.load_study(
-        study_name=study_name(m, t, PROFILE.space, PROFILE.name), storage=storage
-    )
-    for m, t in CASES
+    c: optuna.load_study(study_name=study_name(c, PROFILE.space, PROFILE.name), storage=storage)
+    for c in CASES
+}
+completed = {
+    c: st.get_trials(deepcopy=False, states=(TrialState.COMPLETE,)) for c, st in studies.items()
 }
 for st in studies.values():
     done = st.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
@@ -67,9 +69,9 @@ for st in studies.values():
 # ## Search spaces
 #
 # The profile searches the {glue:text}`space-name` space. The paper's own spaces
-# (section 2.5) are `nwnbook.tuning.SPACES["paper"]`; the wide space extends them where
-# the paper's reported values or this model's exploration fall outside (the paper's VN α
-# of 3.094 lies outside its own [0.005, 2]).
+# (section 2.5) are `nwnbook.pipeline.tuning.SPACES["paper"]`; the wide space extends
+# them where the paper's reported values or this model's exploration fall outside (the
+# paper's VN α of 3.094 lies outside its own [0.005, 2]).
 
 # %%
 for method in ("vn", "nonvn"):
@@ -82,22 +84,7 @@ for method in ("vn", "nonvn"):
 # ## Optimisation history
 
 # %% tags=["hide-input"]
-fig, axes = plt.subplots(1, 4, figsize=(12, 3.2), sharey=True, constrained_layout=True)
-for ax, (m, t) in zip(axes, CASES, strict=True):
-    done = studies[(m, t)].get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
-    done.sort(key=lambda tr: tr.number)
-    values = np.array([tr.value for tr in done])
-    order = np.arange(1, values.size + 1)
-    ax.scatter(order, np.clip(values, 0, 1), s=14, color="tab:blue", label="trial")
-    ax.step(
-        order, np.maximum.accumulate(values), where="post", color="tab:red", label="best so far"
-    )
-    ax.scatter([1], [values[0]], s=40, facecolor="none", edgecolor="k", label="trial 1 = defaults")
-    ax.set(title=f"{LABEL[m]}, τ = {t}", xlabel="finished trial")
-axes[0].set_ylabel("mean tuning accuracy (T = 100)")
-axes[0].legend(fontsize=7, loc="lower right")
-glue("fig-history", fig, display=False)
-plt.close(fig)
+glue_figure("fig-history", figures.optimisation_history(completed))
 glue("space-name", PROFILE.space, display=False)
 
 # %% [markdown]
@@ -112,29 +99,9 @@ glue("space-name", PROFILE.space, display=False)
 
 # %% tags=["hide-input"]
 for method in ("vn", "nonvn"):
-    dims = SPACES[PROFILE.space][method]
-    fig, axes = plt.subplots(
-        2, len(dims), figsize=(2.6 * len(dims), 4.8), sharey=True, constrained_layout=True
-    )
-    for row, tau in enumerate((18, 21)):
-        done = studies[(method, tau)].get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
-        values = np.clip([tr.value for tr in done], 0, 1)
-        for col, d in enumerate(dims):
-            ax = axes[row, col]
-            x = [tr.params[d.name] for tr in done]
-            ax.scatter(x, values, s=14, c=[tr.number for tr in done], cmap="viridis")
-            if d.log:
-                ax.set_xscale("log")
-            ax.set_xlim(d.low, d.high)
-            if row == 1:
-                ax.set_xlabel(d.name)
-        axes[row, 0].set_ylabel(f"τ = {tau}: accuracy")
-    fig.suptitle(
-        f"{LABEL[method]}: tuning accuracy against each hyperparameter (colour: trial number)",
-        fontsize=10,
-    )
-    glue(f"fig-slices-{method}", fig, display=False)
-    plt.close(fig)
+    trials = {c: done for c, done in completed.items() if c.method == method}
+    fig = figures.hyperparameter_slices(trials, SPACES[PROFILE.space][method])
+    glue_figure(f"fig-slices-{method}", fig)
 
 # %% [markdown]
 # ```{glue:figure} fig-slices-vn
@@ -154,25 +121,20 @@ for method in ("vn", "nonvn"):
 # accuracy on the fresh evaluation realisations (chapter on VN and non-VN readouts).
 
 # %%
-lines = [
-    "| case | hyperparameters of the best trial | tuning accuracy | evaluation accuracy "
-    "(best) | evaluation accuracy (defaults) |",
-    "|---|---|---|---|---|",
-]
-for m, t in CASES:
-    st = studies[(m, t)]
+rows = []
+for c, st in studies.items():
     params = ", ".join(
         f"{k} = {v:.3g}" if isinstance(v, float) else f"{k} = {v}"
         for k, v in st.best_trial.params.items()
     )
-    ev_best = load_evaluation(m, t, PROFILE.name, "best", results=RESULTS)["summary"]
-    ev_def = load_evaluation(m, t, PROFILE.name, "default", results=RESULTS)["summary"]
-    lines.append(
-        f"| {LABEL[m]}, τ = {t} | {params} | {st.best_value:.3f} "
-        f"| {ev_best['accuracy_100']['mean']:.3f} ± {ev_best['accuracy_100']['sd']:.3f} "
-        f"| {ev_def['accuracy_100']['mean']:.3f} ± {ev_def['accuracy_100']['sd']:.3f} |"
+    best, default = (
+        load_evaluation(c, PROFILE.name, source, results=LAYOUT.root).summary["accuracy_100"]
+        for source in ("best", "default")
     )
-display(Markdown("\n".join(lines)))
+    rows.append([case_label(c), params, f"{st.best_value:.3f}", best.pm(3), default.pm(3)])
+header = ["case", "hyperparameters of the best trial", "tuning accuracy"]
+header += ["evaluation accuracy (best)", "evaluation accuracy (defaults)"]
+display(Markdown(markdown_table(header, rows)))
 
 # %% [markdown]
 # With {glue:text}`tuning-trials` trials per study and {glue:text}`tuning-seeds`

@@ -26,62 +26,47 @@
 # are fresh evaluation realisations; nothing here was used to choose anything.
 
 # %% tags=["remove-cell"]
-from dataclasses import replace
-
-import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 from myst_nb import glue
 
-from nwnbook.book import chapter_setup
-from nwnbook.evaluate import EVALUATION_SEEDS, run_many, summarise
+from nwnbook.pipeline.beyond import network_size, readout_subsets
+from nwnbook.report import figures
+from nwnbook.report.style import chapter_setup, glue_figure
+from nwnbook.report.tables import markdown_table
 
-PROFILE, _ = chapter_setup()
+PROFILE, LAYOUT = chapter_setup()
+
+# %% [markdown]
+# `network_size` evaluates the defaults on the profile's evaluation realisations at each
+# size and keeps the runs under `results/<profile>/`, like the protocol's evaluations; a
+# rebuild reads them back.
 
 # %%
-sizes = (30, 40, 60) if PROFILE.name == "smoke" else (250, 500, 1000)
-base = PROFILE.configure("nonvn", 18, horizon=500)
-configs = [
-    replace(base, n_nodes=n).with_seed(seed)
-    for n in sizes
-    for seed in EVALUATION_SEEDS[: PROFILE.n_eval_seeds]
-]
-records = run_many(configs, progress=False)
-by_size = {n: [r for r in records if r["config"]["n_nodes"] == n] for n in sizes}
+by_size = network_size(PROFILE, LAYOUT)  # {nodes: Evaluation}
 
 # %% tags=["hide-input"]
-lines = [
-    "| nodes | realisations | features | autonomous accuracy T=100 | NRMSE T=500 | valid steps "
-    "| diverged | wall per run (s) |",
-    "|---|---|---|---|---|---|---|---|",
-]
-for n, recs in by_size.items():
-    s = summarise(recs)
-    lines.append(
-        f"| {n} | {s['n']} | {n - base.n_inputs - 1} "
-        f"| {s['accuracy_100']['mean']:.3f} ± {s['accuracy_100']['sd']:.3f} "
-        f"| {s['nrmse_500']['mean']:.3f} ± {s['nrmse_500']['sd']:.3f} "
-        f"| {s['valid_steps']['mean']:.0f} | {s['diverged']}/{s['n']} "
-        f"| {np.mean([r['wall_s'] for r in recs]):.1f} |"
+rows = []
+for n, ev in by_size.items():
+    s = ev.summary
+    rows.append(
+        [
+            n,
+            s.n,
+            ev.records[0].config.n_free,
+            s["accuracy_100"].pm(3),
+            s["nrmse_500"].pm(3),
+            f"{s['valid_steps'].mean:.0f}",
+            f"{s.diverged}/{s.n}",
+            f"{np.mean([r.wall_s for r in ev.records]):.1f}",
+        ]
     )
-display(Markdown("\n".join(lines)))
+header = ["nodes", "realisations", "features", "autonomous accuracy T=100", "NRMSE T=500"]
+header += ["valid steps", "diverged", "wall per run (s)"]
+display(Markdown(markdown_table(header, rows)))
 
 # %% tags=["hide-input"]
-fig, axes = plt.subplots(1, 2, figsize=(9, 3.4), constrained_layout=True)
-for n, recs in by_size.items():
-    acc = np.array([r["metrics"]["accuracy_100"] for r in recs])
-    vpt = np.array([r["metrics"]["valid_steps"] for r in recs])
-    axes[0].scatter(np.full(acc.size, n), np.clip(acc, 0, 1), color="tab:red", s=18)
-    axes[1].scatter(np.full(vpt.size, n), vpt, color="tab:blue", s=18)
-for ax in axes:
-    ax.set_xscale("log")
-    ax.set_xticks(sizes, [str(n) for n in sizes])
-    ax.minorticks_off()
-    ax.set_xlabel("network nodes")
-axes[0].set(ylabel="autonomous accuracy (T = 100)", ylim=(None, 1.0))
-axes[1].set(ylabel="valid prediction time (steps)")
-glue("fig-size", fig, display=False)
-plt.close(fig)
+glue_figure("fig-size", figures.accuracy_against_size(by_size))
 
 # %% [markdown]
 # ```{glue:figure} fig-size
@@ -108,35 +93,11 @@ plt.close(fig)
 # network of the profile.
 
 # %%
-free = base.n_nodes - base.n_inputs - 1
-counts = (5, 10, None) if PROFILE.name == "smoke" else (25, 50, 100, 200, None)
-configs = [
-    replace(base, nonvn_nodes=k).with_seed(seed)
-    for k in counts
-    for seed in EVALUATION_SEEDS[: PROFILE.n_eval_seeds]
-]
-subset_records = run_many(configs, progress=False)
-by_count = {k: [r for r in subset_records if r["config"]["nonvn_nodes"] == k] for k in counts}
+by_count = readout_subsets(PROFILE, LAYOUT)  # {readout nodes (None: all free): Evaluation}
 
 # %% tags=["hide-input"]
-fig, ax = plt.subplots(figsize=(5.5, 3.4), constrained_layout=True)
-for k, recs in by_count.items():
-    n = free if k is None else k
-    acc = np.array([r["metrics"]["accuracy_100"] for r in recs])
-    ax.scatter(np.full(acc.size, n), np.clip(acc, 0, 1), color="tab:red", s=18)
-    ax.scatter([n], [np.mean(np.clip(acc, 0, 1))], marker="_", s=300, color="k")
-ax.set_xscale("log")
-ticks = [free if k is None else k for k in counts]
-ax.set_xticks(ticks, [str(t) for t in ticks])
-ax.minorticks_off()
-ax.set(
-    xlabel="readout nodes (all free nodes on the right)",
-    ylabel="autonomous accuracy (T = 100)",
-    ylim=(None, 1.0),
-)
-glue("fig-readout-selection", fig, display=False)
-plt.close(fig)
-glue("free-nodes", free, display=False)
+glue_figure("fig-readout-selection", figures.accuracy_against_readout(by_count))
+glue("free-nodes", by_count[None].records[0].config.n_free, display=False)
 
 # %% [markdown]
 # ```{glue:figure} fig-readout-selection

@@ -3,7 +3,14 @@
 The build's profile and results root come from the environment
 (:func:`nwnbook.pipeline.profiles.book_profile`,
 :func:`nwnbook.pipeline.profiles.results_root`); Optuna's per-trial log lines are
-silenced and every figure uses one style.
+silenced and every figure uses one style. :func:`case_label` names a case the same way
+in every figure and table, and :func:`glue_figure` hands a figure to the book.
+
+Examples
+--------
+>>> from nwnbook.task import Case
+>>> case_label(Case("nonvn", 21))
+'non-VN, τ = 21'
 """
 
 from __future__ import annotations
@@ -13,8 +20,9 @@ import warnings
 from ..pipeline.layout import ResultsLayout
 from ..pipeline.profiles import Profile, book_profile, results_root
 from ..pipeline.tables import METHOD_LABEL
+from ..task import Case
 
-__all__ = ["LABEL", "STYLE", "chapter_setup"]
+__all__ = ["LABEL", "STYLE", "case_label", "chapter_setup", "glue_figure"]
 
 LABEL = METHOD_LABEL
 """How the book names the two readouts."""
@@ -37,3 +45,22 @@ def chapter_setup() -> tuple[Profile, ResultsLayout]:
     plt.rcParams.update(STYLE)
     profile = book_profile()
     return profile, ResultsLayout(results_root(), profile.name)
+
+
+def case_label(case: Case, sep: str = ", ") -> str:
+    """``VN, τ = 18``: the readout and the series of a case, joined by ``sep``.
+
+    A series other than Mackey–Glass is named by its ``label``.
+    """
+    series = f"τ = {case.tau}" if case.tau is not None else case.series.label
+    return f"{LABEL[case.method]}{sep}{series}"
+
+
+def glue_figure(name: str, fig) -> None:
+    """Glue ``fig`` under ``name`` for a ``{glue:figure}`` directive, without showing it
+    in the cell, and close it."""
+    import matplotlib.pyplot as plt
+    from myst_nb import glue
+
+    glue(name, fig, display=False)
+    plt.close(fig)
