@@ -2,6 +2,17 @@
 every realisation, attractors, spectra, the error against the horizon, and the headline
 metrics beside the paper's. They read evaluations (:mod:`nwnbook.pipeline.records`) and
 saved runs; the delay embedding, spectra and NRMSE come from :mod:`nwnbook.task.metrics`.
+
+=============================  ========================================  =======
+function                       draws                                     chapter
+=============================  ========================================  =======
+:func:`training_and_autonomy`  teacher-forced and autonomous prediction  3
+:func:`accuracy_by_case`       accuracy of every realisation per case    3
+:func:`phase_portraits`        true and predicted delay attractors       4
+:func:`spectra`                normalised PSDs of every realisation      4
+:func:`error_against_horizon`  NRMSE over the first T steps against T    4
+:func:`paper_comparison`       headline metrics beside the paper's       6
+=============================  ========================================  =======
 """
 
 from __future__ import annotations
@@ -35,8 +46,8 @@ def training_and_autonomy(runs: Sequence[ExperimentResult], n_show: int = 100) -
     Parameters
     ----------
     runs : sequence of ExperimentResult
-        Saved runs (:meth:`Evaluation.load_run`); the title names the case, the
-        realisation and the autonomous accuracy over the score window.
+        Saved runs (:meth:`~nwnbook.pipeline.records.Evaluation.load_run`); the title
+        names the case, the realisation and the autonomous accuracy over the score window.
     n_show : int
         Teacher-forced steps shown before the switch to autonomy.
 
@@ -226,9 +237,9 @@ def error_against_horizon(
     Parameters
     ----------
     evaluations : sequence of Evaluation
-        One a case (panels: methods down, series across).
+        One a case, laid out as in :func:`spectra`.
     layout : ResultsLayout
-        Where the runs' trajectories are saved.
+        The results the saved runs are read from.
     shortest : int
         The first horizon drawn (steps).
 

@@ -1,6 +1,13 @@
 """Figures of the studies beyond the paper (chapter 7): accuracy against the network size
 and against the size of the non-VN readout subset, one dot a realisation
 (:mod:`nwnbook.pipeline.beyond`).
+
+================================  ========================================  =======
+function                          draws                                     chapter
+================================  ========================================  =======
+:func:`accuracy_against_size`     accuracy and valid time per network size  7
+:func:`accuracy_against_readout`  accuracy per readout-subset size          7
+================================  ========================================  =======
 """
 
 from __future__ import annotations

@@ -1,5 +1,12 @@
 """Figures of the Optuna studies (chapter 5): the optimisation history and the tuning
 accuracy against each searched hyperparameter, from the studies' completed trials.
+
+=============================  ======================================  =======
+function                       draws                                   chapter
+=============================  ======================================  =======
+:func:`optimisation_history`   tuning accuracy of every trial          5
+:func:`hyperparameter_slices`  tuning accuracy against each parameter  5
+=============================  ======================================  =======
 """
 
 from __future__ import annotations
