@@ -60,8 +60,8 @@ lambda_at_drop = sim.lam.copy()
 # After the drop the network is simulated for 10 s at 0 V with a finer step,
 # $\Delta t / 10 = 5$ ms, from the junction states at the drop, once with the published
 # decay branch and once with the option `JunctionParams(decay_stops_at_zero=True)`
-# (the published branch drives $\lambda$ by
-# $b(|v| - V_\mathrm{reset})\,\mathrm{sgn}(\lambda)$ and lets it chatter around zero;
+# (the published branch, the last case of {eq}`eq-junction-state`, lets $\lambda$
+# chatter around zero;
 # the option stops it there; see the reproduction notes).
 
 # %%
@@ -123,8 +123,9 @@ glue("decay-ratio", f"{rows[0][1] / rows[0][2]:.0f}", display=False)
 # ({numref}`fig-decay`). The fall is a cliff rather than an exponential: the junctions
 # that were on sit near $\lambda_\max$ and stay conducting until their state has decayed
 # past $\lambda_\mathrm{crit}$, then their tunnelling gap opens within a few steps. With the group's
-# constants ($b = 10$, $V_\mathrm{reset} = 5$ mV) a junction at 0 V loses
-# $b V_\mathrm{reset} = 0.05$ V s per second of state, so a junction just on
+# constants ($\eta = 1$, $b = 10$, $V_\mathrm{reset} = 5$ mV) a junction at 0 V loses, by
+# the last case of {eq}`eq-junction-state`, $\eta b V_\mathrm{reset} = 0.05$ V s per
+# second of state, so a junction just on
 # ($\lambda \approx \lambda_\mathrm{crit} = 0.01$ V s) needs 0.2 s to reach
 # $\lambda = 0$, but its tunnelling conductance falls by orders of magnitude within the
 # first fraction of that. The paper's 0.4 s may count the whole return of $\lambda$,

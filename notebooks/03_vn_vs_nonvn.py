@@ -93,8 +93,8 @@ for method in ("vn", "nonvn"):
 #
 # ## Table 1 recomputed
 #
-# Accuracy is $1 - \mathrm{NRMSE}$ over the first $T = 100$ autonomous steps (NRMSE
-# divides by the range of the true window), mean ± s.d. over the evaluation
+# Accuracy is $1 - \mathrm{NRMSE}$ ({eq}`eq-nrmse`) over the first $T = 100$ autonomous
+# steps, mean ± s.d. over the evaluation
 # realisations. A run whose prediction leaves the bounds is stopped, counted as
 # *diverged* and scored accuracy −1, so a mean with a diverged run is pulled far down;
 # the last column counts them.

@@ -131,5 +131,5 @@ display(Markdown("\n".join(items)))
 # *defaults* the hand-picked `nwnbook.task.paper.DEFAULTS`; a diverged run counts as
 # accuracy −1 and JS $\sqrt{\ln 2}$. The full tables, with train accuracy, floors and
 # valid prediction times, are in `results/<profile>/table1.md` and in the chapter on VN
-# and non-VN readouts; the [reproduction notes](../book/reproduction.md) list every
+# and non-VN readouts; the [reproduction notes](../reproduction.md) list every
 # choice behind these numbers and discuss the gaps.
