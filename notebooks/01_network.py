@@ -29,8 +29,7 @@ from nwnbook import JunctionParams, Record, Simulator, choose_electrodes, paper_
 from nwnbook.model.network import PAPER_DEGREE_SD, PAPER_EDGES, PAPER_NODES
 from nwnbook.report import figures
 from nwnbook.report.style import chapter_setup, glue_figure
-from nwnbook.task.inputs import InputScheme, Normaliser, make_input_map
-from nwnbook.task.mackey_glass import MackeyGlass
+from nwnbook.task.memory import mackey_glass_drive
 
 PROFILE, _ = chapter_setup()
 
@@ -73,10 +72,9 @@ glue("n100-edges", net.n_edges, display=False)
 dt = 0.05  # s per input value (non-VN)
 steps_on, steps_off = 20_000, 200  # 1000 s of drive, then 10 s at 0 V
 inputs, ground = choose_electrodes(net.n_nodes, 5, seed=1)
-y = MackeyGlass(tau=18).generate(steps_on)
-u = Normaliser.fit(y, "centred").forward(y)
-imap = make_input_map(InputScheme("uniform", alpha=1.0), len(inputs), seed=1)
-drive = np.vstack([imap.voltages(u), np.zeros((steps_off, len(inputs)))])
+drive = np.vstack(
+    [mackey_glass_drive(steps_on, len(inputs), seed=1), np.zeros((steps_off, len(inputs)))]
+)
 sim = Simulator(net, inputs, ground, dt)
 run = sim.run(drive, record=Record(nodes=None, conductance=True), progress=False)
 g = run.conductance  # (S, E) junction conductances (S)

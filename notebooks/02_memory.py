@@ -22,15 +22,12 @@
 # network conductance decays over about 0.4 s. This chapter repeats that experiment.
 
 # %% tags=["remove-cell"]
-import numpy as np
 from myst_nb import glue
 
-from nwnbook import JunctionParams, Record, Simulator, choose_electrodes, paper_network
+from nwnbook import choose_electrodes, paper_network
 from nwnbook.report import figures
 from nwnbook.report.style import chapter_setup, glue_figure
-from nwnbook.task.inputs import InputScheme, Normaliser, make_input_map
-from nwnbook.task.mackey_glass import MackeyGlass
-from nwnbook.task.metrics import decay_time
+from nwnbook.task.memory import decay_after_drive, mackey_glass_drive
 
 PROFILE, _ = chapter_setup()
 
@@ -42,46 +39,31 @@ PROFILE, _ = chapter_setup()
 # ground, which stays defined at 0 V. The network has the profile's size
 # ({glue:text}`mem-nodes` nodes).
 
-# %%
-dt = 0.05  # s per input value
-net = paper_network(seed=0, n_nodes=PROFILE.n_nodes)
-inputs, ground = choose_electrodes(net.n_nodes, PROFILE.n_inputs, seed=0)
-y = MackeyGlass(tau=18).generate(20_000)  # 1000 s of drive
-u = Normaliser.fit(y, "centred").forward(y)
-imap = make_input_map(InputScheme("uniform", alpha=1.0), len(inputs), seed=0)
-drive = imap.voltages(u)  # (20000, K) volts
-
-sim = Simulator(net, inputs, ground, dt)
-sim.run(drive[:-300])  # the first 985 s, unrecorded
-last = sim.run(drive[-300:], record=Record(nodes=None, network_conductance=True))
-lambda_at_drop = sim.lam.copy()
-
 # %% [markdown]
 # After the drop the network is simulated for 10 s at 0 V with a finer step,
 # $\Delta t / 10 = 5$ ms, from the junction states at the drop, once with the published
 # decay branch and once with the option `JunctionParams(decay_stops_at_zero=True)`
 # (the published branch, the last case of {eq}`eq-junction-state`, lets $\lambda$
 # chatter around zero;
-# the option stops it there; see the reproduction notes).
+# the option stops it there; see the reproduction notes). Both steps are
+# `nwnbook.task.memory.decay_after_drive`.
 
 # %%
-fine_dt = dt / 10
-off = np.zeros((round(10.0 / fine_dt), len(inputs)))
-
-
-def decay_run(params: JunctionParams) -> np.ndarray:
-    """Network conductance (S) every 5 ms for 10 s at 0 V, from the state at the drop."""
-    after = Simulator(net, inputs, ground, fine_dt, params=params, lambda0=lambda_at_drop)
-    return after.run(off, record=Record(nodes=None, network_conductance=True)).network_conductance
-
-
-published = decay_run(JunctionParams())
-stop_at_zero = decay_run(JunctionParams(decay_stops_at_zero=True))
+dt = 0.05  # s per input value
+net = paper_network(seed=0, n_nodes=PROFILE.n_nodes)
+inputs, ground = choose_electrodes(net.n_nodes, PROFILE.n_inputs, seed=0)
+drive = mackey_glass_drive(20_000, len(inputs), seed=0)  # 1000 s of drive (V)
+run = decay_after_drive(net, inputs, ground, drive, dt, shown=300, off_s=10.0, fine_factor=10)
 
 # %% tags=["hide-input"]
 glue("mem-nodes", net.n_nodes, display=False)
 fig = figures.conductance_decay(
-    drive[-300:, 0], last.network_conductance, dt, published, stop_at_zero, fine_dt
+    run.drive[:, 0],
+    run.before,
+    dt,
+    run.after["published decay"],
+    run.after["stop at zero"],
+    run.fine_dt,
 )
 glue_figure("fig-decay", fig)
 
@@ -102,12 +84,11 @@ glue_figure("fig-decay", fig)
 
 # %%
 rows = []
-for name, g_off in (("published decay", published), ("stop at zero", stop_at_zero)):
-    g = np.concatenate([last.network_conductance[-1:], g_off])
-    times = [decay_time(g, fine_dt, 0, f) for f in (0.5, 0.9, 0.99)]
-    rows.append((name, g[0], g[-1], *times))
+for name, after in run.after.items():
+    times = run.decay_times(name, (0.5, 0.9, 0.99))
+    rows.append((name, run.before[-1], after[-1], *times))
     print(
-        f"{name:16s} G before {g[0]:.3e} S, settled {g[-1]:.3e} S; "
+        f"{name:16s} G before {run.before[-1]:.3e} S, settled {after[-1]:.3e} S; "
         f"50/90/99 % of the fall after {times[0]:.3f} / {times[1]:.3f} / {times[2]:.3f} s"
     )
 
