@@ -59,7 +59,7 @@ class JunctionConstants(NamedTuple):
     boost: float
     """Decay-rate factor b."""
     eta: float
-    """Rate prefactor (1/s)."""
+    """Rate prefactor (dimensionless: lambda in V s grows at eta x volts)."""
     lambda_crit: float
     """State at which the gap closes (V s)."""
     lambda_max: float
@@ -91,7 +91,8 @@ class JunctionParams:
     boost : float
         Decay-rate factor ``b`` (dimensionless). Default 10.
     eta : float
-        Rate prefactor (1/s); multiplies both branches of Eq. 1. Default 1.
+        Rate prefactor (dimensionless: d lambda/dt in V = eta x volts); multiplies both
+        branches of Eq. 1. Default 1.
     lambda_crit : float
         State at which the tunnelling gap closes, ``lambda_crit`` (V s). Default 0.01.
     lambda_max : float
