@@ -189,3 +189,37 @@ def test_an_ode_sampled_at_a_fixed_step_is_a_series_source_too():
     assert np.isfinite(r.metrics["accuracy_100"])
     assert r.metrics["lyapunov_exponent"] == pytest.approx(0.9056 * 0.02)
     assert ExperimentConfig.from_dict(json.loads(json.dumps(cfg.to_dict()))) == cfg
+
+
+def test_several_ridges_from_one_simulation_equal_separate_runs_bit_for_bit():
+    from nwnbook.task.experiment import run_ridges
+
+    cfg = ExperimentConfig("vn", 18, alpha=0.5, period=0.05, n_readout=10, **SMALL)
+    ridges = [1e-6, 1e-3, 1e-1]
+    together = run_ridges(cfg, ridges)
+    for ridge, result in zip(ridges, together, strict=True):
+        alone = run_experiment(replace(cfg, ridge=ridge))
+        assert result.config == alone.config
+        np.testing.assert_array_equal(result.y_pred, alone.y_pred)
+        np.testing.assert_array_equal(result.y_train_pred, alone.y_train_pred)
+        assert result.metrics == alone.metrics
+    assert len({r.metrics["accuracy_100"] for r in together}) > 1  # the readouts differ
+
+
+def test_the_best_of_several_ridges_is_the_best_of_a_plain_loop():
+    from nwnbook.task.experiment import run_ridges
+
+    cfg = ExperimentConfig("nonvn", 18, **SMALL)
+    ridges = [1e-9, 1e-6, 1e-3, 1.0]
+    inner = max(run_ridges(cfg, ridges), key=lambda r: r.metrics["accuracy_100"]).config.ridge
+    loop = max(ridges, key=lambda r: run_experiment(replace(cfg, ridge=r)).metrics["accuracy_100"])
+    assert inner == loop
+
+
+def test_ridges_need_at_least_one_valid_value():
+    from nwnbook.task.experiment import run_ridges
+
+    with pytest.raises(ValueError, match="ridge"):
+        run_ridges(ExperimentConfig(**SMALL), [])
+    with pytest.raises(ValueError, match="ridge"):
+        run_ridges(ExperimentConfig(**SMALL), [-1.0])

@@ -204,3 +204,27 @@ def test_a_drive_that_switches_many_junctions_at_once_refreshes_before_the_solve
     assert default.refactors > 10
     assert default.iterations.mean() < 4  # the preconditioner is never far behind
     assert rent_only.iterations.mean() > 10 * default.iterations.mean()
+
+
+@pytest.mark.parametrize("mode", preconditioners.KINDS)
+def test_a_run_from_a_restored_snapshot_is_the_uninterrupted_run_bit_for_bit(small_network, mode):
+    drive = default_drive(120, 5, DT, seed=4, amplitude=0.6)
+    straight = _sim(small_network, solver=SolverOptions(preconditioner=mode))
+    straight.run(drive[:60])
+    expected = straight.run(drive[60:], record=Record(conductance=True))
+    sim = _sim(small_network, solver=SolverOptions(preconditioner=mode))
+    sim.run(drive[:60])
+    state = sim.snapshot()
+    sim.run(drive[60:] * -2.0)  # wander off
+    for _ in range(2):  # a snapshot can be restored more than once
+        sim.restore(state)
+        again = sim.run(drive[60:], record=Record(conductance=True))
+        np.testing.assert_array_equal(again.node_voltages, expected.node_voltages)
+        np.testing.assert_array_equal(again.conductance, expected.conductance)
+        np.testing.assert_array_equal(sim.lam, straight.lam)
+
+
+def test_a_snapshot_of_another_network_is_refused(small_network, paper_size_network):
+    small = _sim(small_network)
+    with pytest.raises(ValueError, match="cannot be restored"):
+        _sim(paper_size_network).restore(small.snapshot())

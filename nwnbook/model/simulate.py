@@ -58,7 +58,15 @@ from .laplacian import wiring
 from .network import NanowireNetwork
 from .pcg import pcg_solve
 
-__all__ = ["Record", "SimulationResult", "Simulator", "SolverOptions", "default_drive", "simulate"]
+__all__ = [
+    "Record",
+    "SimulationResult",
+    "Simulator",
+    "SimulatorState",
+    "SolverOptions",
+    "default_drive",
+    "simulate",
+]
 
 _FACTOR_MAX_FREE = 750
 # A junction whose conductance changed by more than this fraction in one step counts as
@@ -293,6 +301,45 @@ def default_drive(
     return amplitude * np.sin(2 * math.pi * freq * t + phase)
 
 
+def _copy_state(pc: NamedTuple | None) -> NamedTuple | None:
+    """A preconditioner state whose arrays are copies (it is mutated in place as it runs)."""
+    if pc is None:
+        return None
+    return type(pc)(*(np.copy(f) if isinstance(f, np.ndarray) else f for f in pc))
+
+
+@dataclass(frozen=True)
+class SimulatorState:
+    """Everything a :class:`Simulator` carries from one step to the next, copied.
+
+    Made by :meth:`Simulator.snapshot`; :meth:`Simulator.restore` puts it back, any
+    number of times, so that several continuations (e.g. one closed loop per readout)
+    start from the same state. A run from a restored state is bit-for-bit the run that
+    would have followed the snapshot.
+
+    Attributes
+    ----------
+    lam, g : numpy.ndarray, shape (E,)
+        Junction states (V s) and conductances (S).
+    v, v_probe : numpy.ndarray, shape (N,)
+        Node voltages (V) of the last solve (the warm start) and of the probe.
+    excess : numpy.ndarray, shape (2,)
+        The refresh counters.
+    preconditioner : NamedTuple or None
+        The preconditioner state (:mod:`nwnbook.model.preconditioners`).
+    refactors, steps_done : int
+    """
+
+    lam: np.ndarray
+    g: np.ndarray
+    v: np.ndarray
+    v_probe: np.ndarray
+    excess: np.ndarray
+    preconditioner: NamedTuple | None
+    refactors: int
+    steps_done: int
+
+
 class Simulator:
     """A nanowire network with electrodes, its junction state and its solver state.
 
@@ -365,6 +412,42 @@ class Simulator:
         )
         self._excess[:] = 0.0
         self.refactors += 1
+
+    # ------------------------------------------------------------------ state
+    def snapshot(self) -> SimulatorState:
+        """A copy of the state the next step starts from (:class:`SimulatorState`)."""
+        return SimulatorState(
+            lam=self.lam.copy(),
+            g=self.g.copy(),
+            v=self.v.copy(),
+            v_probe=self.v_probe.copy(),
+            excess=self._excess.copy(),
+            preconditioner=_copy_state(self._pc),
+            refactors=self.refactors,
+            steps_done=self.steps_done,
+        )
+
+    def restore(self, state: SimulatorState) -> None:
+        """Continue from ``state`` (a snapshot of this simulator or one like it).
+
+        Raises
+        ------
+        NwnbookError
+            When the state belongs to a network of another size.
+        """
+        if state.lam.shape != self.lam.shape or state.v.shape != self.v.shape:
+            raise NwnbookError(
+                f"state of a network with {state.v.size} nodes and {state.lam.size} junctions "
+                f"cannot be restored into one with {self.v.size} and {self.lam.size}"
+            )
+        self.lam[:] = state.lam
+        self.g[:] = state.g
+        self.v[:] = state.v
+        self.v_probe[:] = state.v_probe
+        self._excess[:] = state.excess
+        self._pc = _copy_state(state.preconditioner)
+        self.refactors = state.refactors
+        self.steps_done = state.steps_done
 
     # ------------------------------------------------------------------ running
     def run(

@@ -45,6 +45,7 @@ from __future__ import annotations
 import json
 import math
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
@@ -57,7 +58,7 @@ from ..model.network import paper_network
 from .inputs import InputMap, InputScheme, Normaliser, make_input_map
 from .mackey_glass import MackeyGlass
 from .metrics import JS_MAX, floors, js_distance, metric_key, nrmse, valid_prediction_time
-from .readout import fit_ridge, select_readout_nodes, vn_features
+from .readout import RidgeProblem, select_readout_nodes, vn_features
 from .series import SeriesSource, series_from_dict
 
 __all__ = [
@@ -66,6 +67,7 @@ __all__ = [
     "ExperimentConfig",
     "ExperimentResult",
     "run_experiment",
+    "run_ridges",
 ]
 
 METHODS = ("nonvn", "vn")
@@ -383,10 +385,46 @@ def run_experiment(
     progress : bool
         tqdm bars for the teacher-forced and the autonomous runs.
     """
+    return run_ridges(config, [config.ridge], network, solver, params, progress)[0]
+
+
+def run_ridges(
+    config: ExperimentConfig,
+    ridges: Sequence[float],
+    network: NanowireNetwork | None = None,
+    solver: SolverOptions | None = None,
+    params: JunctionParams | None = None,
+    progress: bool = False,
+) -> list[ExperimentResult]:
+    """:func:`run_experiment` for several ridge values from one teacher-forced simulation.
+
+    The ridge ``lambda`` changes only the readout, not the reservoir: the washout and the
+    teacher-forced inputs are simulated once, the simulator is snapshotted
+    (:meth:`~nwnbook.model.simulate.Simulator.snapshot`) and each readout (one
+    :class:`~nwnbook.task.readout.RidgeProblem`, solved per ``lambda``) runs its own
+    closed loop from the restored state. Each result equals, bit for bit,
+    ``run_experiment(replace(config, ridge=r))``.
+
+    Parameters
+    ----------
+    config : ExperimentConfig
+        The run; its ``ridge`` is ignored.
+    ridges : sequence of float
+        The ``lambda`` values (>= 0), at least one.
+
+    Returns
+    -------
+    list of ExperimentResult
+        One per ridge value, in order; ``info["wall_s"]`` counts the shared part once
+        per result.
+    """
+    ridges = [check_real("ridge", r, low=0) for r in ridges]
+    if not ridges:
+        raise NwnbookError("ridges must hold at least one value")
     c = config
     t_start = time.perf_counter()
     d = _drive(c, network)
-    u, y, m_total = d.u, d.y, d.m_total
+    u, m_total = d.u, d.m_total
 
     sim = Simulator(d.network, d.inputs, d.ground, c.sim_dt, params=params, solver=solver)
     record = Record(nodes=tuple(int(k) for k in d.nodes))
@@ -395,18 +433,47 @@ def run_experiment(
     )
     feats = vn_features(teacher.node_voltages, c.substeps)
     rows = slice(c.washout, m_total - 1)
-    readout = fit_ridge(feats[rows], u[c.washout + 1 : m_total], u[rows], c.ridge, bias=c.bias)
-    train_pred_u = readout.predict(feats[rows], u[rows])
+    problem = RidgeProblem(feats[rows], u[c.washout + 1 : m_total], u[rows], bias=c.bias)
+    after_teacher = sim.snapshot()
+    shared_wall = time.perf_counter() - t_start
+    results = []
+    for ridge in ridges:
+        t_own = time.perf_counter()
+        sim.restore(after_teacher)
+        cfg = replace(c, ridge=ridge)
+        readout = problem.solve(ridge)
+        train_pred_u = readout.predict(feats[rows], u[rows])
+        preds, diverged_at, closed = _autonomous(
+            cfg, sim, readout, feats[m_total - 1], d, record, progress
+        )
+        results.append(
+            _result(
+                cfg,
+                d,
+                sim,
+                readout,
+                feats,
+                teacher,
+                closed,
+                preds,
+                train_pred_u,
+                diverged_at,
+                wall_s=shared_wall + time.perf_counter() - t_own,
+            )
+        )
+    return results
 
-    preds, diverged_at, closed = _autonomous(
-        c, sim, readout, feats[m_total - 1], d, record, progress
-    )
+
+def _result(
+    c, d: _Drive, sim, readout, feats, teacher, closed, preds, train_pred_u, diverged_at, wall_s
+) -> ExperimentResult:
+    """Trajectories in series units, metrics and info of one finished run."""
+    y, m_total = d.y, d.m_total
     y_pred = d.normaliser.inverse(preds)
     y_true = y[m_total : m_total + c.horizon]
     y_other = y[m_total + c.horizon + _CALIBRATION_OFFSET :][: c.horizon]
     y_train_true = y[c.washout + 1 : m_total]
     y_train_pred = d.normaliser.inverse(train_pred_u)
-
     metrics = _metrics(
         c,
         y_true,
@@ -436,7 +503,7 @@ def run_experiment(
         "solver": sim.mode,
         "mean_pcg_iterations": float(iterations.mean()) if iterations.size else 0.0,
         "on_fraction_end": float(np.mean(np.abs(sim.lam) >= sim.params.lambda_crit)),
-        "wall_s": time.perf_counter() - t_start,
+        "wall_s": wall_s,
     }
     return ExperimentResult(c, metrics, y_true, y_pred, y_train_true, y_train_pred, info)
 

@@ -28,7 +28,7 @@ import scipy.linalg
 
 from ..errors import NwnbookError
 
-__all__ = ["RidgeReadout", "fit_ridge", "select_readout_nodes", "vn_features"]
+__all__ = ["RidgeProblem", "RidgeReadout", "fit_ridge", "select_readout_nodes", "vn_features"]
 
 
 def select_readout_nodes(candidates: np.ndarray, n_readout: int, seed: int) -> np.ndarray:
@@ -96,6 +96,84 @@ class RidgeReadout:
         return np.asarray(features) @ self.weights + self.bias + skip
 
 
+class RidgeProblem:
+    """One set of features and targets, solved for any number of ridge values.
+
+    The Gram matrix (primal ``X^T X`` when ``d <= N``, dual ``X X^T`` otherwise) and the
+    right-hand side are computed once; each :meth:`solve` adds ``lambda`` to a copy of
+    the diagonal and factors it (Cholesky), so a solve gives exactly what
+    :func:`fit_ridge` gives for that ``lambda``, at a fraction of the cost when the Gram
+    product dominates (virtual nodes: 9,000 features from 3,000 samples).
+
+    Parameters
+    ----------
+    features : numpy.ndarray, shape (N, d)
+    targets : numpy.ndarray, shape (N,)
+        The values to predict, ``y(t)``.
+    skip : numpy.ndarray, shape (N,)
+        The skip-connection input ``u(t)``.
+    bias : bool
+        Fit an unpenalised intercept (by centring).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> x = np.random.default_rng(0).standard_normal((50, 4))
+    >>> y = x @ np.ones(4)
+    >>> problem = RidgeProblem(x, y, skip=np.zeros(50))
+    >>> [round(float(problem.solve(r).weights.sum()), 3) for r in (1e-6, 50.0)]
+    [4.0, 2.03]
+    """
+
+    def __init__(
+        self, features: np.ndarray, targets: np.ndarray, skip: np.ndarray, bias: bool = False
+    ) -> None:
+        x = np.asarray(features, dtype=np.float64)
+        y = np.asarray(targets, dtype=np.float64) - np.asarray(skip, dtype=np.float64)
+        if x.ndim != 2 or y.shape != (x.shape[0],):
+            raise NwnbookError(
+                f"features (N, d) and targets (N,) must agree, got {x.shape}, {y.shape}"
+            )
+        if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
+            raise NwnbookError("features and targets must be finite")
+        self.x_mean = x.mean(axis=0) if bias else np.zeros(x.shape[1])
+        self.y_mean = float(y.mean()) if bias else 0.0
+        self.xc, self.yc = x - self.x_mean, y - self.y_mean
+        n, d = self.xc.shape
+        self.primal = d <= n
+        if self.primal:
+            self.gram = self.xc.T @ self.xc
+            self.rhs = self.xc.T @ self.yc
+        else:
+            self.gram = self.xc @ self.xc.T
+
+    def solve(self, ridge: float) -> RidgeReadout:
+        """The readout for ``ridge`` (``lambda`` >= 0; 0 only if the system is well posed)."""
+        if not (np.isfinite(ridge) and ridge >= 0):
+            raise NwnbookError(f"ridge (lambda) must be a finite number >= 0, got {ridge!r}")
+        xc, yc = self.xc, self.yc
+        gram = self.gram.copy()
+        gram[np.diag_indices(gram.shape[0])] += ridge
+        try:
+            if self.primal:
+                w = scipy.linalg.cho_solve(scipy.linalg.cho_factor(gram), self.rhs)
+                solver = "cholesky-primal"
+            else:
+                w = xc.T @ scipy.linalg.cho_solve(scipy.linalg.cho_factor(gram), yc)
+                solver = "cholesky-dual"
+        except np.linalg.LinAlgError:
+            d = xc.shape[1]
+            aug = np.vstack([xc, np.sqrt(ridge) * np.eye(d)])
+            w = scipy.linalg.lstsq(aug, np.concatenate([yc, np.zeros(d)]))[0]
+            solver = "lstsq"
+        return RidgeReadout(
+            weights=w,
+            bias=self.y_mean - float(self.x_mean @ w),
+            ridge=float(ridge),
+            solver=solver,
+        )
+
+
 def fit_ridge(
     features: np.ndarray, targets: np.ndarray, skip: np.ndarray, ridge: float, bias: bool = False
 ) -> RidgeReadout:
@@ -128,33 +206,4 @@ def fit_ridge(
     >>> fit.weights.round(6), fit.solver
     (array([ 1. , -2. ,  0.5]), 'cholesky-primal')
     """
-    x = np.asarray(features, dtype=np.float64)
-    y = np.asarray(targets, dtype=np.float64) - np.asarray(skip, dtype=np.float64)
-    if x.ndim != 2 or y.shape != (x.shape[0],):
-        raise NwnbookError(f"features (N, d) and targets (N,) must agree, got {x.shape}, {y.shape}")
-    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
-        raise NwnbookError("features and targets must be finite")
-    if not (np.isfinite(ridge) and ridge >= 0):
-        raise NwnbookError(f"ridge (lambda) must be a finite number >= 0, got {ridge!r}")
-    x_mean = x.mean(axis=0) if bias else np.zeros(x.shape[1])
-    y_mean = float(y.mean()) if bias else 0.0
-    xc, yc = x - x_mean, y - y_mean
-    n, d = xc.shape
-    try:
-        if d <= n:
-            gram = xc.T @ xc
-            gram[np.diag_indices(d)] += ridge
-            w = scipy.linalg.cho_solve(scipy.linalg.cho_factor(gram), xc.T @ yc)
-            solver = "cholesky-primal"
-        else:
-            gram = xc @ xc.T
-            gram[np.diag_indices(n)] += ridge
-            w = xc.T @ scipy.linalg.cho_solve(scipy.linalg.cho_factor(gram), yc)
-            solver = "cholesky-dual"
-    except np.linalg.LinAlgError:
-        aug = np.vstack([xc, np.sqrt(ridge) * np.eye(d)])
-        w = scipy.linalg.lstsq(aug, np.concatenate([yc, np.zeros(d)]))[0]
-        solver = "lstsq"
-    return RidgeReadout(
-        weights=w, bias=y_mean - float(x_mean @ w), ridge=float(ridge), solver=solver
-    )
+    return RidgeProblem(features, targets, skip, bias=bias).solve(ridge)
