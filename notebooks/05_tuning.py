@@ -37,7 +37,7 @@ from myst_nb import glue
 from optuna.trial import TrialState
 
 from nwnbook.pipeline.protocol import load_evaluation, reproduce
-from nwnbook.pipeline.tuning import SPACES, make_storage, study_name
+from nwnbook.pipeline.tuning import SPACES, make_storage, study_name, trial_params
 from nwnbook.report import figures
 from nwnbook.report.style import LABEL, case_label, chapter_setup, glue_figure
 from nwnbook.report.tables import markdown_table
@@ -49,7 +49,9 @@ PROFILE, LAYOUT = chapter_setup()
 reproduce(PROFILE.name, results=LAYOUT.root, progress=False)  # reads the results when they exist
 storage = make_storage(None, LAYOUT)
 studies = {
-    c: optuna.load_study(study_name=study_name(c, PROFILE.space, PROFILE.name), storage=storage)
+    c: optuna.load_study(
+        study_name=study_name(c, PROFILE.space, PROFILE.name, PROFILE.ridge_search), storage=storage
+    )
     for c in CASES
 }
 completed = {
@@ -125,7 +127,7 @@ rows = []
 for c, st in studies.items():
     params = ", ".join(
         f"{k} = {v:.3g}" if isinstance(v, float) else f"{k} = {v}"
-        for k, v in st.best_trial.params.items()
+        for k, v in trial_params(st.best_trial).items()
     )
     best, default = (
         load_evaluation(c, PROFILE.name, source, results=LAYOUT.root).summary["accuracy_100"]

@@ -181,6 +181,7 @@ def _cmd_tune(args) -> int:
         seed=args.seed,
         results=args.results,
         prune=not args.no_prune,
+        ridge_search=args.ridge_search,
     )
     print(json.dumps(summary, indent=2))
     return 0
@@ -203,6 +204,7 @@ def _cmd_evaluate(args) -> int:
         results=args.results,
         progress=not args.quiet,
         force=args.force,
+        ridge_search=args.ridge_search,
     )
     stem = ResultsLayout(args.results, ev.profile).case_table(case, args.params)
     write_tables([ev], stem, {"profile": args.profile, "params": args.params})
@@ -231,6 +233,7 @@ def _cmd_reproduce(args) -> int:
         results=args.results,
         sources=tuple(args.params),
         progress=not args.quiet,
+        ridge_search=args.ridge_search,
     )
     print(Path(record["table"]).read_text())
     log = ResultsLayout(args.results, args.profile).reproduce_log
@@ -252,6 +255,11 @@ def _protocol_args(p: argparse.ArgumentParser, workers_default: int | None = Non
     )
     p.add_argument("--results", type=Path, default=Path("results"), help="results root")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
+    p.add_argument(
+        "--ridge-search",
+        choices=["tpe", "grid"],
+        help="search the ridge with TPE or exactly inside each trial (default: the profile's)",
+    )
 
 
 def _case_args(p: argparse.ArgumentParser, required: bool = False) -> None:

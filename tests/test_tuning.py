@@ -214,3 +214,47 @@ def test_pruned_trials_count_towards_the_budget(tmp_path, monkeypatch):
     assert out["finished_trials"] == 6 == len(states)
     assert set(states) <= {TrialState.COMPLETE, TrialState.PRUNED}
     assert out["pruned_trials"] == states.count(TrialState.PRUNED)
+
+
+def test_the_ridge_grid_spans_the_space_and_holds_the_defaults_ridge():
+    from nwnbook.pipeline.tuning import ridge_grid
+
+    case, prof = Case("vn", 18), get_profile("quick")
+    grid = ridge_grid(case, prof, "wide")
+    (dim,) = [d for d in SPACES["wide"]["vn"] if d.name == "ridge"]
+    assert grid[0] == pytest.approx(dim.low) and grid[-1] == pytest.approx(dim.high)
+    assert prof.configure(case).ridge in grid and grid == sorted(grid)
+
+
+def test_the_inner_ridge_search_scores_the_best_of_a_plain_loop_over_the_grid():
+    from nwnbook.pipeline.tuning import objective, ridge_grid
+
+    case, prof = Case("nonvn", 18), get_profile("smoke")
+    params = {"alpha": 0.5, "t_train": 200}
+    grid = ridge_grid(case, prof, "smoke")
+    value, info = objective(case, params, prof, ridges=grid)
+    plain = {r: objective(case, {**params, "ridge": r}, prof)[0] for r in grid}
+    assert value == max(plain.values())
+    assert plain[info["ridge"]] == value
+    assert info["ridge_scores"] == [plain[r] for r in grid]
+
+
+def test_a_grid_study_keeps_each_trials_ridge_and_evaluates_it(tmp_path):
+    from nwnbook.pipeline.protocol import resolve_params
+
+    out = tune(Case("nonvn", 21), trials=2, profile="smoke", results=tmp_path, ridge_search="grid")
+    assert out["study"] == "nonvn-tau21-smoke-ridgegrid-smoke" and out["ridge_search"] == "grid"
+    study = optuna.load_study(
+        study_name=out["study"], storage=make_storage(None, ResultsLayout(tmp_path, "smoke"))
+    )
+    assert all("ridge" not in t.params and "ridge" in t.user_attrs for t in study.trials)
+    params, _, origin = resolve_params(
+        Case("nonvn", 21), "smoke", "best", results=tmp_path, ridge_search="grid"
+    )
+    assert params["ridge"] == study.best_trial.user_attrs["ridge"]
+    assert origin["ridge_search"] == "grid"
+
+
+def test_an_unknown_ridge_search_is_refused(tmp_path):
+    with pytest.raises(ValueError, match="ridge_search"):
+        tune(Case("nonvn", 18), trials=1, profile="smoke", results=tmp_path, ridge_search="x")

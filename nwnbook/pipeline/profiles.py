@@ -60,6 +60,8 @@ class Profile:
         Default search space (:data:`nwnbook.pipeline.tuning.SPACES`).
     max_t_train : int or None
         Cap on the training length (smoke runs only).
+    ridge_search : {"tpe", "grid"}
+        How studies search the ridge ``lambda`` (:data:`nwnbook.pipeline.tuning.RIDGE_SEARCHES`).
     """
 
     name: str
@@ -70,6 +72,7 @@ class Profile:
     n_inputs: int
     space: str
     max_t_train: int | None = None
+    ridge_search: str = "tpe"
 
     @property
     def tuning_seeds(self) -> tuple[int, ...]:

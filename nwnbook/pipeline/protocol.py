@@ -56,6 +56,7 @@ def resolve_params(
     study: str | None = None,
     space: str | None = None,
     results: str | Path = "results",
+    ridge_search: str | None = None,
 ) -> tuple[dict, str, dict]:
     """The hyperparameters to evaluate, the preset they override, and where they came from.
 
@@ -75,11 +76,12 @@ def resolve_params(
     import optuna
     from optuna.trial import TrialState
 
-    from .tuning import make_storage, study_name
+    from .tuning import make_storage, study_name, trial_params
 
     prof = get_profile(profile)
     layout = ResultsLayout(results, prof.name)
-    name = study or study_name(case, space or prof.space, prof.name)
+    ridge_search = ridge_search or prof.ridge_search
+    name = study or study_name(case, space or prof.space, prof.name, ridge_search)
     storage = storage or str(layout.journal)
     try:
         st = optuna.load_study(study_name=name, storage=make_storage(storage, layout))
@@ -93,15 +95,17 @@ def resolve_params(
     if not complete:
         raise NwnbookError(f"study {name!r} in {storage} has no finished trial yet")
     best = st.best_trial
+    params = trial_params(best)
     origin = {
         "source": "best",
+        "ridge_search": ridge_search,
         "study": name,
         "storage": storage,
         "finished_trials": len(complete),
         "best_trial": best.number,
         "best_tuning_accuracy": best.value,
     }
-    return dict(best.params), "default", origin
+    return params, "default", origin
 
 
 def run_cached(
@@ -170,6 +174,7 @@ def evaluate(
     results: str | Path = "results",
     progress: bool = True,
     force: bool = False,
+    ridge_search: str | None = None,
 ) -> Evaluation:
     """Evaluate one case on the profile's fresh evaluation realisations (T = 500 runs).
 
@@ -178,7 +183,9 @@ def evaluate(
     same run configurations is read back unless ``force``.
     """
     prof = get_profile(profile)
-    params, base, origin = resolve_params(case, profile, source, storage, study, space, results)
+    params, base, origin = resolve_params(
+        case, profile, source, storage, study, space, results, ridge_search
+    )
     seeds = EVALUATION_SEEDS[: prof.n_eval_seeds]
     configs = [prof.configure(case, params, horizon=500, base=base).with_seed(s) for s in seeds]
     return run_cached(
@@ -219,6 +226,7 @@ def reproduce(
     results: str | Path = "results",
     sources: tuple[str, ...] = ("best", "default"),
     progress: bool = True,
+    ridge_search: str | None = None,
 ) -> dict:
     """Tune, evaluate and tabulate the paper's four cases into ``<results>/<profile>/``.
 
@@ -237,6 +245,9 @@ def reproduce(
         Optuna storage URL shared by the four studies (default the profile's journal).
     sources : tuple of str
         Hyperparameters to evaluate (:data:`SOURCES`); ``best`` comes from the studies.
+    ridge_search : {"tpe", "grid"}, optional
+        How the studies search the ridge (:data:`nwnbook.pipeline.tuning.RIDGE_SEARCHES`);
+        default the profile's.
     """
     from .tuning import tune
 
@@ -259,6 +270,7 @@ def reproduce(
                 workers=n,
                 results=results,
                 progress=progress,
+                ridge_search=ridge_search,
             )
             steps.append(
                 {
@@ -281,6 +293,7 @@ def reproduce(
                 workers=n,
                 results=results,
                 progress=progress,
+                ridge_search=ridge_search,
             )
             evaluations.append(ev)
             steps.append(
@@ -292,7 +305,12 @@ def reproduce(
                     "computed_wall_s": ev.provenance["wall_s"],
                 }
             )
-    meta = {"profile": prof.name, "workers": n, "sources": list(sources)}
+    meta = {
+        "profile": prof.name,
+        "workers": n,
+        "sources": list(sources),
+        "ridge_search": ridge_search or prof.ridge_search,
+    }
     table = write_tables(evaluations, layout.table1, meta)
     record = {
         "profile": prof.name,

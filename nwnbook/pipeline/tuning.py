@@ -45,19 +45,21 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import NwnbookError, check_int
-from ..task import Case, metric_key, run_experiment
-from ..task.experiment import METHODS
+from ..task import Case, metric_key
+from ..task.experiment import METHODS, run_ridges
 from .layout import ResultsLayout
 from .profiles import Profile, get_profile
 from .provenance import cpu_clock
 
 __all__ = [
+    "RIDGE_SEARCHES",
     "SPACES",
     "Dimension",
     "make_storage",
     "objective",
     "start_params",
     "study_name",
+    "trial_params",
     "tune",
 ]
 
@@ -143,9 +145,40 @@ def _space(space: str, method: str) -> tuple[Dimension, ...]:
     return dims
 
 
-def study_name(case: Case, space: str, profile: str) -> str:
-    """Default study name, e.g. ``vn-tau18-wide-quick``."""
-    return f"{case.slug}-{space}-{profile}"
+RIDGE_SEARCHES = ("tpe", "grid")
+"""How a study searches the ridge ``lambda``: ``tpe`` (a dimension of the TPE search, like
+every other hyperparameter) or ``grid`` (inside each trial, exactly, over
+:func:`ridge_grid`: the trial simulates each realisation once and fits and runs one
+readout per ``lambda`` from it, :func:`nwnbook.task.experiment.run_ridges`; TPE searches
+only the hyperparameters that change the simulation)."""
+
+
+def _check_ridge_search(ridge_search: str) -> str:
+    if ridge_search not in RIDGE_SEARCHES:
+        raise NwnbookError(
+            f"ridge_search must be one of {', '.join(RIDGE_SEARCHES)}; got {ridge_search!r}"
+        )
+    return ridge_search
+
+
+def ridge_grid(case: Case, profile: Profile, space: str) -> list[float]:
+    """The ``lambda`` values a ``grid`` trial tries: one per decade of the space's ridge
+    range, both ends included, plus the defaults' ``lambda`` (so the first trial, the
+    defaults, is scored with its own readout too)."""
+    (dim,) = [d for d in _space(space, case.method) if d.name == "ridge"]
+    decades = round(np.log10(dim.high / dim.low))
+    grid = {float(v) for v in np.geomspace(dim.low, dim.high, decades + 1)}
+    default = profile.configure(case).ridge
+    if dim.low <= default <= dim.high:
+        grid.add(float(default))
+    return sorted(grid)
+
+
+def study_name(case: Case, space: str, profile: str, ridge_search: str = "tpe") -> str:
+    """Default study name, e.g. ``vn-tau18-wide-quick`` (``...-wide-ridgegrid-quick``
+    when the ridge is searched inside each trial)."""
+    inner = "-ridgegrid" if _check_ridge_search(ridge_search) == "grid" else ""
+    return f"{case.slug}-{space}{inner}-{profile}"
 
 
 def make_storage(storage: str | None, layout: ResultsLayout):
@@ -165,30 +198,59 @@ def make_storage(storage: str | None, layout: ResultsLayout):
     return optuna.storages.JournalStorage(optuna.storages.journal.JournalFileBackend(str(path)))
 
 
-def objective(case: Case, params: dict, profile: Profile, trial=None) -> tuple[float, dict]:
+def objective(
+    case: Case,
+    params: dict,
+    profile: Profile,
+    trial=None,
+    ridges: list[float] | None = None,
+) -> tuple[float, dict]:
     """Mean accuracy over the score window of ``params`` on the profile's tuning realisations.
 
-    With an Optuna ``trial``, the running mean is reported after each realisation but
-    the last, and the trial is pruned (``optuna.TrialPruned``, after its partial results
-    are stored as user attributes) when the study's pruner says so.
+    With ``ridges``, each realisation is simulated once and scored for every ``lambda``
+    (:func:`nwnbook.task.experiment.run_ridges`); the value is the best mean over the
+    ``lambda`` values, and ``info["ridge"]`` the ``lambda`` that gives it. With an Optuna
+    ``trial``, the running (best) mean is reported after each realisation but the last,
+    and the trial is pruned (``optuna.TrialPruned``, after its partial results are
+    stored as user attributes) when the study's pruner says so.
     """
     import optuna
 
     config = profile.configure(case, params, horizon=100)
     key = metric_key("accuracy", config.score_window)
-    accs, diverged = [], 0
+    grid = ridges if ridges is not None else [config.ridge]
+    accs: list[list[float]] = []  # [realisation][ridge]
+    diverged: list[list[bool]] = []
     seeds = profile.tuning_seeds
+
+    def best() -> tuple[int, float]:
+        means = np.mean(accs, axis=0)
+        k = int(np.argmax(means))
+        return k, float(means[k])
+
+    def info(k: int) -> dict:
+        out = {
+            "accuracies": [a[k] for a in accs],
+            "diverged": int(sum(d[k] for d in diverged)),
+        }
+        if ridges is not None:
+            out["ridge"] = grid[k]
+            out["ridge_scores"] = [float(v) for v in np.mean(accs, axis=0)]
+        return out
+
     for i, seed in enumerate(seeds):
-        m = run_experiment(config.with_seed(seed)).metrics
-        accs.append(m[key])
-        diverged += bool(m["diverged"])
+        results = run_ridges(config.with_seed(seed), grid)
+        accs.append([r.metrics[key] for r in results])
+        diverged.append([bool(r.metrics["diverged"]) for r in results])
         if trial is not None and i < len(seeds) - 1:
-            trial.report(float(np.mean(accs)), step=i)
+            k, value = best()
+            trial.report(value, step=i)
             if trial.should_prune():
-                trial.set_user_attr("accuracies", accs)
-                trial.set_user_attr("diverged", diverged)
+                for name, v in info(k).items():
+                    trial.set_user_attr(name, v)
                 raise optuna.TrialPruned(f"pruned after {i + 1} of {len(seeds)} realisations")
-    return float(np.mean(accs)), {"accuracies": accs, "diverged": diverged}
+    k, value = best()
+    return value, info(k)
 
 
 PRUNE_STARTUP = 8
@@ -197,16 +259,32 @@ FINISHED = ("COMPLETE", "PRUNED")
 """Trial states that count towards a study's trial budget."""
 
 
-def start_params(case: Case, profile: Profile, space: str) -> dict:
+def start_params(case: Case, profile: Profile, space: str, ridge_search: str = "tpe") -> dict:
     """The first trial of a new study: the profile's configuration of the project
     defaults (:data:`nwnbook.task.paper.DEFAULTS`), clipped into the search space, so that
     a study never reports worse than the defaults on its own tuning realisations."""
     base = profile.configure(case)
     out = {}
-    for d in _space(space, case.method):
+    for d in _searched(space, case.method, ridge_search):
         value = min(max(getattr(base, d.name), d.low), d.high)
         out[d.name] = round(value) if d.integer else float(value)
     return out
+
+
+def trial_params(trial) -> dict:
+    """A trial's hyperparameters: TPE's proposals plus the ``lambda`` a ``grid`` trial chose."""
+    params = dict(trial.params)
+    if "ridge" not in params and "ridge" in trial.user_attrs:
+        params["ridge"] = trial.user_attrs["ridge"]
+    return params
+
+
+def _searched(space: str, method: str, ridge_search: str) -> tuple[Dimension, ...]:
+    """The dimensions TPE searches: all, or all but the ridge when it is searched inside."""
+    dims = _space(space, method)
+    if _check_ridge_search(ridge_search) == "grid":
+        dims = tuple(d for d in dims if d.name != "ridge")
+    return dims
 
 
 def _states():
@@ -230,6 +308,7 @@ class _StudyWork:
     progress: bool
     prune: bool
     results: str
+    ridge_search: str
 
 
 def _optimise(work: _StudyWork) -> None:
@@ -237,7 +316,8 @@ def _optimise(work: _StudyWork) -> None:
     from threadpoolctl import threadpool_limits
 
     profile = get_profile(work.profile)
-    dims = _space(work.space, work.case.method)
+    dims = _searched(work.space, work.case.method, work.ridge_search)
+    ridges = ridge_grid(work.case, profile, work.space) if work.ridge_search == "grid" else None
     pruner = (
         optuna.pruners.MedianPruner(n_startup_trials=PRUNE_STARTUP)
         if work.prune
@@ -254,11 +334,11 @@ def _optimise(work: _StudyWork) -> None:
         params = {d.name: d.suggest(trial) for d in dims}
         t0 = time.perf_counter()
         try:
-            value, info = objective(work.case, params, profile, trial=trial)
+            value, info = objective(work.case, params, profile, trial=trial, ridges=ridges)
         finally:
             trial.set_user_attr("wall_s", time.perf_counter() - t0)
-        trial.set_user_attr("accuracies", info["accuracies"])
-        trial.set_user_attr("diverged", info["diverged"])
+        for name, v in info.items():
+            trial.set_user_attr(name, v)
         return value
 
     stop = optuna.study.MaxTrialsCallback(work.trials, states=_states())
@@ -278,6 +358,7 @@ def tune(
     results: str | Path = "results",
     progress: bool = False,
     prune: bool = True,
+    ridge_search: str | None = None,
 ) -> dict:
     """Run (or continue) a study until it holds ``trials`` finished trials.
 
@@ -305,6 +386,8 @@ def tune(
     prune : bool
         Median pruning after each tuning realisation once :data:`PRUNE_STARTUP` trials
         have finished; a pruned trial counts towards ``trials`` (:data:`FINISHED`).
+    ridge_search : {"tpe", "grid"}, optional
+        How the ridge is searched (:data:`RIDGE_SEARCHES`); default the profile's.
     seed : int
         Sampler seed; worker ``k`` of a run that finds ``done`` finished trials uses
         ``seed + done + 1000 k``.
@@ -321,10 +404,11 @@ def tune(
     prof = get_profile(profile)
     layout = ResultsLayout(results, prof.name)
     space = space or prof.space
+    ridge_search = _check_ridge_search(ridge_search or prof.ridge_search)
     _space(space, case.method)  # validate before any storage is touched
     trials = check_int("trials", prof.trials if trials is None else trials, low=1)
     workers = check_int("workers", workers, low=1)
-    name = name or study_name(case, space, prof.name)
+    name = name or study_name(case, space, prof.name, ridge_search)
     if storage is None:  # workers get the concrete journal path, whatever their cwd
         storage = str(layout.journal)
     store = make_storage(storage, layout)
@@ -332,7 +416,7 @@ def tune(
         study_name=name, storage=store, direction="maximize", load_if_exists=True
     )
     if not study.get_trials(deepcopy=False):
-        study.enqueue_trial(start_params(case, prof, space))
+        study.enqueue_trial(start_params(case, prof, space, ridge_search))
     done = len(study.get_trials(deepcopy=False, states=_states()))
     remaining = max(0, trials - done)
     # Each local worker gets its share of the remaining trials, so the study ends with
@@ -353,6 +437,7 @@ def tune(
             progress=progress and k == 0,
             prune=prune,
             results=str(results),
+            ridge_search=ridge_search,
         )
         for k, q in enumerate(quotas)
         if q > 0
@@ -374,6 +459,7 @@ def tune(
         "study": name,
         "storage": storage,
         "space": space,
+        "ridge_search": ridge_search,
         "profile": prof.name,
         "finished_trials": len(finished),
         "pruned_trials": len(finished) - len(complete),

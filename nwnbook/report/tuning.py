@@ -17,6 +17,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..pipeline.tuning import trial_params
 from ..task import Case
 from .style import LABEL, case_label
 
@@ -91,7 +92,7 @@ def hyperparameter_slices(completed: Mapping[Case, Sequence], dims: Sequence) ->
         values = np.clip([tr.value for tr in done], 0, 1)
         for col, d in enumerate(dims):
             ax = axes[row, col]
-            x = [tr.params[d.name] for tr in done]
+            x = [trial_params(tr)[d.name] for tr in done]
             ax.scatter(x, values, s=14, c=[tr.number for tr in done], cmap="viridis")
             if d.log:
                 ax.set_xscale("log")
