@@ -31,7 +31,7 @@ from ..task import CASES, Case, ExperimentConfig
 from .layout import ResultsLayout, evaluation_name
 from .profiles import get_profile
 from .provenance import cpu_clock, provenance
-from .records import EVALUATION_FORMAT, Evaluation, Summary
+from .records import Evaluation, Summary
 from .runs import EVALUATION_SEEDS, run_many
 from .tables import write_tables
 
@@ -129,14 +129,13 @@ def run_cached(
     ``layout.runs(source)``.
     """
     path = layout.evaluation(name)
-    wanted = [c.to_dict() for c in configs]
     if path.exists() and not force:
         try:
-            cached = json.loads(path.read_text())
-        except json.JSONDecodeError:
-            cached = {}
-        if cached.get("format") == EVALUATION_FORMAT and cached.get("configs") == wanted:
-            return Evaluation.from_json(cached, reused=True)
+            cached = Evaluation.load(path)  # another format or a damaged file: recompute
+        except NwnbookError:
+            cached = None
+        if cached is not None and cached.configs == list(configs):
+            return cached
     wall0, cpu0 = time.perf_counter(), cpu_clock()
     records = run_many(configs, workers=workers, progress=progress, save_dir=layout.runs(source))
     wall, cpu = time.perf_counter() - wall0, cpu_clock() - cpu0

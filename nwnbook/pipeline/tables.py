@@ -88,10 +88,9 @@ def table_markdown(rows: list[dict], which: str = "both") -> str:
     long-horizon table, as Markdown; ``which`` is ``"table1"``, ``"long"`` or ``"both"``."""
     if which not in ("table1", "long", "both"):
         raise NwnbookError(f"which must be 'table1', 'long' or 'both', got {which!r}")
-    t1, lines, lines2 = None, [], []
+    lines, lines2 = [], []
     for r in rows:
         s, w = r["score_window"], r["long_window"]
-        t1 = t1 or (s, w)
         acc, nr = metric_key("accuracy", s), metric_key("nrmse", s)
         nl, js = metric_key("nrmse", w), metric_key("js", w)
         case = r["tau"] if r["tau"] is not None else r["series"]
@@ -109,7 +108,7 @@ def table_markdown(rows: list[dict], which: str = "both") -> str:
             f"| {_pm(r, metric_key('floor_last_value_accuracy', s), 3)} "
             f"| {_pm(r, 'valid_steps', 1)} | {_pm(r, 'valid_lyapunov_times', 2)} |"
         )
-    s, w = t1 or (100, 500)
+    s, w = (rows[0]["score_window"], rows[0]["long_window"]) if rows else (100, 500)
     head = (
         "| τ | method | params | train accuracy | autonomous accuracy | train NRMSE "
         "| autonomous NRMSE | paper autonomous accuracy | diverged |\n"

@@ -59,7 +59,7 @@ from .inputs import InputMap, InputScheme, Normaliser, make_input_map
 from .mackey_glass import MackeyGlass
 from .metrics import JS_MAX, floors, js_distance, metric_key, nrmse, valid_prediction_time
 from .readout import RidgeProblem, select_readout_nodes, vn_features
-from .series import SeriesSource, series_from_dict
+from .series import SeriesSource, as_series, series_from_dict
 
 __all__ = [
     "METHODS",
@@ -159,12 +159,7 @@ class ExperimentConfig:
     def __post_init__(self) -> None:
         if self.method not in METHODS:
             raise NwnbookError(f"method must be one of {METHODS}, got {self.method!r}")
-        if isinstance(self.series, int) and not isinstance(self.series, bool):
-            object.__setattr__(self, "series", MackeyGlass(tau=check_int("tau", self.series, 1)))
-        if not isinstance(self.series, SeriesSource):
-            raise NwnbookError(
-                f"series must be a series source or a Mackey–Glass delay, got {self.series!r}"
-            )
+        object.__setattr__(self, "series", as_series(self.series))
         ints = {
             "t_train": 10,
             "n_virtual": 1,

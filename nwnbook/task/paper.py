@@ -21,10 +21,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from ..errors import NwnbookError, check_int
+from ..errors import NwnbookError
 from .experiment import METHODS, ExperimentConfig
-from .mackey_glass import MackeyGlass
-from .series import SeriesSource
+from .series import SeriesSource, as_series
 
 __all__ = [
     "CASES",
@@ -35,7 +34,6 @@ __all__ = [
     "PAPER_SCORE_WINDOW",
     "PAPER_TABLE1",
     "Case",
-    "as_series",
     "preset",
 ]
 
@@ -43,13 +41,6 @@ PAPER_SCORE_WINDOW = 100
 """T of the paper's accuracy (Table 1) and tuning objective (steps)."""
 PAPER_LONG_WINDOW = 500
 """T of the paper's long-horizon comparison (phase space, PSD, JS distance; steps)."""
-
-
-def as_series(series: SeriesSource | int) -> SeriesSource:
-    """A series source; an integer is the delay of the Mackey–Glass map."""
-    if isinstance(series, SeriesSource):
-        return series
-    return MackeyGlass(tau=check_int("tau", series, low=1))
 
 
 @dataclass(frozen=True)

@@ -28,11 +28,11 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from ..errors import NwnbookError
+from ..errors import NwnbookError, check_int
 from .flows import Lorenz63
 from .mackey_glass import MackeyGlass
 
-__all__ = ["SOURCES", "SeriesSource", "series_from_dict"]
+__all__ = ["SOURCES", "SeriesSource", "as_series", "series_from_dict"]
 
 
 @runtime_checkable
@@ -73,3 +73,18 @@ def series_from_dict(data: dict) -> SeriesSource:
         return SOURCES[kind](**fields)
     except TypeError as exc:
         raise NwnbookError(f"series {kind!r}: {exc}") from None
+
+
+def as_series(series: SeriesSource | int) -> SeriesSource:
+    """A series source; an integer is the delay of the Mackey–Glass map (>= 1).
+
+    Raises
+    ------
+    NwnbookError
+        For anything else, naming what was given.
+    """
+    if isinstance(series, SeriesSource):
+        return series
+    if isinstance(series, int) and not isinstance(series, bool):
+        return MackeyGlass(tau=check_int("tau", series, low=1))
+    raise NwnbookError(f"series must be a series source or a Mackey–Glass delay, got {series!r}")
