@@ -205,28 +205,26 @@ def g_scalar(lam: float, c: JunctionConstants) -> float:  # pragma: no cover - c
 
 @numba.njit(cache=True, inline="always")
 def rate_scalar(lam: float, v: float, c: JunctionConstants) -> float:  # pragma: no cover
-    """Right-hand side of Eq. 1, d(lambda)/dt (V), for junction voltage ``v`` (V)."""
+    """Right-hand side of Eq. 1, d(lambda)/dt (V), for junction voltage ``v`` (V).
+
+    Written with selects rather than branches: the decay branch's sign flips from step
+    to step for junctions chattering around zero, so a branch would be mispredicted
+    about half the time (the time loop calls this for every junction every step).
+    """
     av = abs(v)
-    if av > c.v_set:
-        return c.eta * (av - c.v_set) * (1.0 if v > 0.0 else -1.0)
-    if av < c.v_reset:
-        sgn = 1.0 if lam > 0.0 else (-1.0 if lam < 0.0 else 0.0)
-        return c.eta * c.boost * (av - c.v_reset) * sgn
-    return 0.0
+    grow = c.eta * (av - c.v_set) * (1.0 if v > 0.0 else -1.0)
+    sgn = (1.0 if lam > 0.0 else 0.0) - (1.0 if lam < 0.0 else 0.0)
+    decay = c.eta * c.boost * (av - c.v_reset) * sgn
+    return grow if av > c.v_set else (decay if av < c.v_reset else 0.0)
 
 
 @numba.njit(cache=True, inline="always")
 def step_scalar(lam: float, v: float, dt: float, c: JunctionConstants) -> float:  # pragma: no cover
     """One Euler step of Eq. 1 with clipping to +-lambda_max; optional stop at zero."""
     new = lam + dt * rate_scalar(lam, v, c)
-    if c.decay_stops_at_zero and abs(v) < c.v_reset and new * lam < 0.0:
-        new = 0.0
-    lam_max = c.lambda_max
-    if new > lam_max:
-        return lam_max
-    if new < -lam_max:
-        return -lam_max
-    return new
+    crossed = c.decay_stops_at_zero and abs(v) < c.v_reset and new * lam < 0.0
+    new = 0.0 if crossed else new
+    return min(max(new, -c.lambda_max), c.lambda_max)
 
 
 @numba.njit(cache=True)

@@ -231,7 +231,9 @@ def build(
     lff = reduced_laplacian(g, edges, n_nodes, free)
     if kind in ("chol", "chol32"):
         potrf = scipy.linalg.lapack.dpotrf if kind == "chol" else scipy.linalg.lapack.spotrf
-        a = lff.T if kind == "chol" else lff.T.astype(np.float32, order="F")
+        # L_ff is symmetric, so the transpose of its C-ordered copy is the F-ordered
+        # matrix LAPACK reads, with no transposing copy.
+        a = (lff if kind == "chol" else lff.astype(np.float32)).T
         c, info = potrf(a, lower=False, overwrite_a=True)
         if info != 0:
             raise np.linalg.LinAlgError(f"L_ff is not positive definite (potrf info {info})")

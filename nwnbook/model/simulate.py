@@ -390,6 +390,7 @@ class Simulator:
         self.v = np.zeros(network.n_nodes)
         self.v_probe = np.zeros(network.n_nodes)
         self._work = np.zeros((6, self.free.size))
+        self._changed = np.zeros(e, dtype=np.int64)
         self._refresh_cost = self.solver.refresh_cost(self.free.size)
         self._excess = np.zeros(2)
         self._pc: NamedTuple | None = None
@@ -546,7 +547,9 @@ class Simulator:
         stuck_at = -1
         if self._pc is None:
             self._refresh_preconditioner()
-        state = LoopState(self.v, self.v_probe, self.lam, self.g, self._excess, self._work)
+        state = LoopState(
+            self.v, self.v_probe, self.lam, self.g, self._excess, self._work, self._changed
+        )
         settings = LoopSettings(
             dt=self.dt,
             vtol=self.solver.vtol,
@@ -596,6 +599,8 @@ class LoopState(NamedTuple):
     """(2,) since the last refresh: PCG iterations beyond two per solve; junctions moved."""
     work: np.ndarray
     """(6, n_f) PCG scratch."""
+    changed: np.ndarray
+    """(E,) int64 scratch: the junctions whose state changed in the step."""
 
 
 class LoopSettings(NamedTuple):
@@ -721,6 +726,7 @@ def _run_steps(drive, substeps, s0, row0, par, w, st, opt, pc, rec):  # pragma: 
     with status 2, before touching the state, when a solve hits ``max_iter``.
     """
     v, v_probe, lam, g, excess, work = st.v, st.v_probe, st.lam, st.g, st.excess, st.work
+    changed = st.changed
     ea, eb, inputs, ground = w.ea, w.eb, w.inputs, w.ground
     total = drive.shape[0] * substeps
     n_in = inputs.size
@@ -763,16 +769,21 @@ def _run_steps(drive, substeps, s0, row0, par, w, st, opt, pc, rec):  # pragma: 
             rec.node_voltages[row, k] = v[rec.nodes[k]]
         if rec.conductance.shape[0] > 0:
             rec.conductance[row, :] = g
-        moved = 0
+        # Two passes: every state (no branch on whether it changed), then the
+        # conductance of the junctions whose state changed.
+        n_changed = 0
         for k in range(g.size):
             old = lam[k]
             new = step_scalar(old, v[ea[k]] - v[eb[k]], opt.dt, par)
-            if new != old:
-                lam[k] = new
-                gk = g_scalar(new, par)
-                if abs(gk - g[k]) > _MOVED_REL * g[k]:
-                    moved += 1
-                g[k] = gk
+            lam[k] = new
+            changed[n_changed] = k
+            n_changed += new != old
+        moved = 0
+        for c in range(n_changed):
+            k = changed[c]
+            gk = g_scalar(lam[k], par)
+            moved += abs(gk - g[k]) > _MOVED_REL * g[k]
+            g[k] = gk
         if rec.junction_state.shape[0] > 0:
             rec.junction_state[row, :] = lam
         if opt.refreshable:
