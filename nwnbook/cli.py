@@ -100,8 +100,12 @@ def _cmd_simulate(args) -> int:
 
 
 def _cmd_bench(args) -> int:
+    from .model import SolverOptions
     from .pipeline.bench import format_table, run_benchmark
     from .pipeline.provenance import provenance
+
+    for name in args.preconditioners:
+        SolverOptions(preconditioner=name)  # a clear error before anything runs
 
     sizes = tuple(args.sizes)
     result = run_benchmark(
@@ -109,9 +113,17 @@ def _cmd_bench(args) -> int:
         steps=args.steps,
         seed=args.seed,
         processes=args.processes,
+        preconditioners=tuple(args.preconditioners),
         progress=(lambda _msg: None) if args.json else print,
     )
-    result["provenance"] = provenance({"sizes": sizes, "steps": args.steps, "seed": args.seed})
+    result["provenance"] = provenance(
+        {
+            "sizes": sizes,
+            "steps": args.steps,
+            "seed": args.seed,
+            "preconditioners": args.preconditioners,
+        }
+    )
     if args.out:
         Path(args.out).write_text(json.dumps(result, indent=2))
     if args.json:
@@ -375,7 +387,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_reproduce)
 
     p = sub.add_parser("bench", help="simulator speed against the dense MNA reference")
-    p.add_argument("--sizes", type=_positive_int, nargs="+", default=[250, 500, 1000, 2000, 5000])
+    p.add_argument(
+        "--sizes",
+        type=_positive_int,
+        nargs="*",
+        default=[250, 500, 1000, 2000, 5000],
+        help="network sizes of the scaling lines (none: skip them)",
+    )
+    p.add_argument(
+        "--preconditioners",
+        nargs="+",
+        default=["chol32", "chol", "lowrank", "dense", "jacobi"],
+        help="solvers timed at every operating point of the paper-size network",
+    )
     p.add_argument("--steps", type=_positive_int, default=600, help="timed steps per point")
     p.add_argument("--seed", type=_nonneg_int, default=0)
     p.add_argument(

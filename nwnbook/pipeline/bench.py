@@ -7,11 +7,15 @@ updates in NumPy, as in the group's code) in the same process with one BLAS thre
 their ratio, and the largest relative difference of one-step node voltages computed
 from identical junction states.
 
-Operating points are set by the drive: the weighted input scheme's biases
-``+-U(2.5 a, 5 a)`` (V) on 25 inputs with one ground, plus ``a * w_j * u(t)`` for a test
-signal ``u``; ``off`` keeps every electrode within ``+-V_set / 2`` so that no junction
-can switch on, and ``10%``/``50%`` pick ``a`` by bisection so that the fraction of
-junctions with ``|lambda| >= lambda_crit`` after a warm-up is near the target.
+Operating points are set by the drive. The steady ones use the weighted input scheme's
+biases ``+-U(2.5 a, 5 a)`` (V) on 25 inputs with one ground, plus ``a * w_j * u(t)`` for
+a test signal ``u``, at ``dt`` = 0.05 s: ``off`` keeps every electrode within
+``+-V_set / 2`` so that no junction can switch on, and ``10%``/``50%`` pick ``a`` by
+bisection so that the fraction of junctions with ``|lambda| >= lambda_crit`` after a
+warm-up is near the target. ``VN sub-steps`` is the point the protocol spends its time
+on: the VN tau = 18 defaults (:data:`nwnbook.task.paper.DEFAULTS`) driven by the
+Mackey-Glass series through the weighted input map, each input value held for 20 steps
+of ``T / 20`` (2.5 ms), after 200 input values of warm-up.
 """
 
 from __future__ import annotations
@@ -20,7 +24,7 @@ import itertools
 import multiprocessing as mp
 import os
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -44,17 +48,51 @@ N_INPUTS = 25
 
 @dataclass(frozen=True)
 class OperatingPoint:
-    """A named drive regime: target fraction of junctions ON (None = all off)."""
+    """A named drive regime.
+
+    Attributes
+    ----------
+    name : str
+    on_fraction : float or None
+        Steady drive: target fraction of junctions ON (None = all off).
+    vn_substeps : bool
+        Instead, the protocol's VN sub-steps under the Mackey-Glass drive.
+    """
 
     name: str
-    on_fraction: float | None
+    on_fraction: float | None = None
+    vn_substeps: bool = False
 
 
 OPERATING_POINTS = (
-    OperatingPoint("off", None),
+    OperatingPoint("off"),
     OperatingPoint("10% on", 0.10),
     OperatingPoint("50% on", 0.50),
+    OperatingPoint("VN sub-steps", vn_substeps=True),
 )
+VN_WARMUP_INPUTS = 200
+"""Input values of warm-up before the VN sub-step point is timed."""
+
+
+def vn_substep_drive(n_steps: int) -> tuple[np.ndarray, float, int]:
+    """The VN sub-step point's drive: ``(drive (warm-up + n_steps, 25) V, dt s, warm-up steps)``.
+
+    The VN tau = 18 defaults' weighted input map of the Mackey-Glass series (normalised
+    as in the protocol), each input value repeated for its 20 sub-steps of ``T / 20``.
+    """
+    from ..task import Case
+    from ..task.inputs import InputScheme, Normaliser, make_input_map
+    from ..task.paper import DEFAULTS
+
+    cfg = replace(DEFAULTS[Case("vn", 18)], n_inputs=N_INPUTS)
+    warmup = VN_WARMUP_INPUTS * cfg.substeps
+    n_values = -(-(warmup + n_steps) // cfg.substeps)
+    y = cfg.series.generate(n_values)
+    u = Normaliser.fit(y, cfg.normalisation).forward(y)
+    scheme = InputScheme(cfg.scheme, cfg.alpha, cfg.normalisation)
+    volts = make_input_map(scheme, N_INPUTS, cfg.weight_seed).voltages(u)
+    drive = np.repeat(volts, cfg.substeps, axis=0)[: warmup + n_steps]
+    return drive, cfg.sim_dt, warmup
 
 
 def bench_drive(n_steps: int, amplitude: float, seed: int, dt: float) -> np.ndarray:
@@ -131,8 +169,12 @@ def _time_point(net, point, seed, dt, solver, warmup, steps, ref_steps, compare_
     the medians reported; the relative difference is the worst over ``compare_steps``
     live steps of the simulator against the dense solve of the same conductances.
     """
-    amplitude = _amplitude_for(net, point, seed, dt, solver, warmup)
-    drive = bench_drive(warmup + steps + compare_steps, amplitude, seed, dt)
+    if point.vn_substeps:
+        drive, dt, warmup = vn_substep_drive(steps + compare_steps)
+        amplitude = float(np.max(np.abs(drive)))
+    else:
+        amplitude = _amplitude_for(net, point, seed, dt, solver, warmup)
+        drive = bench_drive(warmup + steps + compare_steps, amplitude, seed, dt)
     sim = _simulator(net, seed, dt, solver)
     sim.run(drive[:warmup], record=Record(nodes=None))
     refactors0 = sim.refactors
@@ -167,6 +209,7 @@ def _time_point(net, point, seed, dt, solver, warmup, steps, ref_steps, compare_
         "operating_point": point.name,
         "on_fraction": on,
         "amplitude_V": amplitude,
+        "dt_s": dt,
         "preconditioner": sim.mode,
         "steps": steps,
         "steps_per_s": rate,
@@ -272,14 +315,16 @@ def _row(rec: dict) -> str:
     ref_txt = f"{ref:8.0f}" if ref else "       -"
     ratio = f"{rec['ratio']:6.1f}x" if rec["ratio"] else "      -"
     return (
-        f"{rec['nodes']:6d} {rec['edges']:7d} {rec['operating_point']:>7s} "
+        f"{rec['nodes']:6d} {rec['edges']:7d} {rec['operating_point']:>12s} "
         f"{rec['on_fraction']:6.1%} {rec['preconditioner']:>8s} {rec['steps_per_s']:8.0f} "
         f"{ref_txt} {ratio} {rec['mean_iterations']:6.2f} {rec['refactors']:5d} "
         f"{rec['max_rel_diff']:9.1e}"
     )
 
 
-HEADER = " nodes   edges   point    on%   solver  steps/s  ref/s    ratio  iters refac  rel.diff"
+HEADER = (
+    " nodes   edges        point    on%   solver  steps/s  ref/s    ratio  iters refac  rel.diff"
+)
 
 
 def format_table(result: dict) -> str:
