@@ -2,9 +2,12 @@
 # jupyter:
 #   jupytext:
 #     formats: ipynb,py:percent
+#     notebook_metadata_filter: kernelspec,jupytext
 #     text_representation:
 #       extension: .py
 #       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
 #   kernelspec:
 #     display_name: Python 3
 #     language: python
@@ -30,11 +33,17 @@ from myst_nb import glue
 from nwnbook.pipeline.protocol import load_evaluation, reproduce
 from nwnbook.pipeline.tables import format_pm, table_markdown, table_rows
 from nwnbook.report import figures
-from nwnbook.report.style import chapter_setup, glue_figure
+from nwnbook.report.style import chapter_setup, glue_budget, glue_figure
 from nwnbook.task.metrics import JS_MAX
 from nwnbook.task.paper import CASES, PAPER_LONG_HORIZON, Case
 
 PROFILE, LAYOUT = chapter_setup()
+glue_budget(PROFILE)
+
+# %% [markdown]
+# ```{note}
+# The numbers on this page come from {glue:text}`profile-budget`.
+# ```
 
 # %%
 reproduce(PROFILE.name, results=LAYOUT.root, progress=False)  # reads the results when they exist

@@ -2,9 +2,12 @@
 # jupyter:
 #   jupytext:
 #     formats: ipynb,py:percent
+#     notebook_metadata_filter: kernelspec,jupytext
 #     text_representation:
 #       extension: .py
 #       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
 #   kernelspec:
 #     display_name: Python 3
 #     language: python
@@ -39,11 +42,17 @@ from optuna.trial import TrialState
 from nwnbook.pipeline.protocol import load_evaluation, reproduce
 from nwnbook.pipeline.tuning import SPACES, make_storage, study_name, trial_params
 from nwnbook.report import figures
-from nwnbook.report.style import LABEL, case_label, chapter_setup, glue_figure
+from nwnbook.report.style import LABEL, case_label, chapter_setup, glue_budget, glue_figure
 from nwnbook.report.tables import markdown_table
 from nwnbook.task.paper import CASES
 
 PROFILE, LAYOUT = chapter_setup()
+glue_budget(PROFILE)
+
+# %% [markdown]
+# ```{note}
+# The numbers on this page come from {glue:text}`profile-budget`.
+# ```
 
 # %%
 reproduce(PROFILE.name, results=LAYOUT.root, progress=False)  # reads the results when they exist

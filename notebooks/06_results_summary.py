@@ -2,9 +2,12 @@
 # jupyter:
 #   jupytext:
 #     formats: ipynb,py:percent
+#     notebook_metadata_filter: kernelspec,jupytext
 #     text_representation:
 #       extension: .py
 #       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
 #   kernelspec:
 #     display_name: Python 3
 #     language: python
@@ -27,11 +30,17 @@ from myst_nb import glue
 from nwnbook.pipeline.protocol import load_evaluation, reproduce
 from nwnbook.pipeline.tables import format_pm
 from nwnbook.report import figures
-from nwnbook.report.style import case_label, chapter_setup, glue_figure
+from nwnbook.report.style import case_label, chapter_setup, glue_budget, glue_figure
 from nwnbook.report.tables import markdown_table
 from nwnbook.task.paper import CASES, PAPER_LONG_HORIZON, PAPER_TABLE1
 
 PROFILE, LAYOUT = chapter_setup()
+glue_budget(PROFILE)
+
+# %% [markdown]
+# ```{note}
+# The numbers on this page come from {glue:text}`profile-budget`.
+# ```
 
 # %% tags=["hide-input"]
 reproduce(PROFILE.name, results=LAYOUT.root, progress=False)  # reads the results when they exist

@@ -2,9 +2,12 @@
 # jupyter:
 #   jupytext:
 #     formats: ipynb,py:percent
+#     notebook_metadata_filter: kernelspec,jupytext
 #     text_representation:
 #       extension: .py
 #       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
 #   kernelspec:
 #     display_name: Python 3
 #     language: python
@@ -32,10 +35,16 @@ from myst_nb import glue
 
 from nwnbook.pipeline.beyond import network_size, readout_subsets
 from nwnbook.report import figures
-from nwnbook.report.style import chapter_setup, glue_figure
+from nwnbook.report.style import chapter_setup, glue_budget, glue_figure
 from nwnbook.report.tables import markdown_table
 
 PROFILE, LAYOUT = chapter_setup()
+glue_budget(PROFILE, tuned=False)
+
+# %% [markdown]
+# ```{note}
+# The numbers on this page come from {glue:text}`profile-budget`.
+# ```
 
 # %% [markdown]
 # `network_size` evaluates the defaults on the profile's evaluation realisations at each

@@ -4,13 +4,17 @@ The build's profile and results root come from the environment
 (:func:`nwnbook.pipeline.profiles.book_profile`,
 :func:`nwnbook.pipeline.profiles.results_root`); Optuna's per-trial log lines are
 silenced and every figure uses one style. :func:`case_label` names a case the same way
-in every figure and table, and :func:`glue_figure` hands a figure to the book.
+in every figure and table, :func:`glue_figure` hands a figure to the book, and
+:func:`glue_budget` names the compute budget behind a page's numbers.
 
 Examples
 --------
 >>> from nwnbook.task import Case
 >>> case_label(Case("nonvn", 21))
 'non-VN, τ = 21'
+>>> from nwnbook.pipeline.profiles import get_profile
+>>> budget_text(get_profile("quick"), tuned=False)
+'the quick profile: 3 fresh evaluation realisations per setting, default hyperparameters'
 """
 
 from __future__ import annotations
@@ -22,7 +26,15 @@ from ..pipeline.profiles import Profile, book_profile, results_root
 from ..pipeline.tables import METHOD_LABEL
 from ..task import Case
 
-__all__ = ["LABEL", "STYLE", "case_label", "chapter_setup", "glue_figure"]
+__all__ = [
+    "LABEL",
+    "STYLE",
+    "budget_text",
+    "case_label",
+    "chapter_setup",
+    "glue_budget",
+    "glue_figure",
+]
 
 LABEL = METHOD_LABEL
 """How the book names the two readouts."""
@@ -64,3 +76,28 @@ def glue_figure(name: str, fig) -> None:
 
     glue(name, fig, display=False)
     plt.close(fig)
+
+
+def budget_text(profile: Profile, tuned: bool = True) -> str:
+    """The compute budget of ``profile`` in words, for the page that shows its numbers.
+
+    ``tuned=False`` names only the evaluation realisations (runs of fixed settings,
+    on networks whose size the page states).
+    """
+    if not tuned:
+        return (
+            f"the {profile.name} profile: {profile.n_eval_seeds} fresh evaluation "
+            "realisations per setting, default hyperparameters"
+        )
+    return (
+        f"the {profile.name} profile: {profile.trials} Optuna trials per case on "
+        f"{profile.n_tuning_seeds} tuning realisations, then {profile.n_eval_seeds} fresh "
+        f"evaluation realisations of {profile.n_nodes}-node networks"
+    )
+
+
+def glue_budget(profile: Profile, tuned: bool = True) -> None:
+    """Glue :func:`budget_text` as ``profile-budget`` (cite it with ``{glue:text}``)."""
+    from myst_nb import glue
+
+    glue("profile-budget", budget_text(profile, tuned), display=False)
