@@ -1,0 +1,124 @@
+"""Write the record of a finished ``nwnbook reproduce`` run (issue 10's reproduction record).
+
+Reads ``<results>/<profile>/``: ``reproduce.json`` (the first call, from an empty results
+folder), both Table 1 files, every evaluation and the Optuna studies, and writes a JSON
+record beside a Markdown copy of the tables. Every path in the record is relative to the
+repository.
+
+Run (after ``nwnbook reproduce --profile paper --results results``)::
+
+    .venv/bin/python studies/record_reproduction.py --profile paper \\
+        --out studies/results/2026-12-16-paper-profile
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from nwnbook.pipeline.layout import ResultsLayout
+from nwnbook.pipeline.profiles import get_profile
+from nwnbook.pipeline.protocol import load_evaluation
+from nwnbook.pipeline.tuning import make_storage, study_name, trial_params
+from nwnbook.task.paper import CASES
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def relative(path: str | Path) -> str:
+    """``path`` relative to the repository (it must lie inside it)."""
+    return str(Path(path).resolve().relative_to(REPO))
+
+
+def simulated_steps(config) -> int:
+    """Simulated steps of one run: teacher-forced inputs and the closed loop, each held
+    for ``substeps`` steps (a run stopped by divergence takes fewer)."""
+    return (config.washout + config.t_train + 1 + config.horizon) * config.substeps
+
+
+def case_record(case, profile, layout: ResultsLayout, storage) -> dict:
+    import optuna
+
+    study = optuna.load_study(
+        study_name=study_name(case, profile.space, profile.name, profile.ridge_search),
+        storage=storage,
+    )
+    states: dict[str, int] = {}
+    for t in study.trials:
+        states[t.state.name] = states.get(t.state.name, 0) + 1
+    trial_wall = [
+        (t.datetime_complete - t.datetime_start).total_seconds()
+        for t in study.trials
+        if t.datetime_complete is not None and t.datetime_start is not None
+    ]
+    out = {
+        "method": case.method,
+        "tau": case.tau,
+        "study": study.study_name,
+        "finished_trials": states.get("COMPLETE", 0) + states.get("PRUNED", 0),
+        "trial_states": states,
+        "trial_wall_s_total": sum(trial_wall),
+        "best_trial": study.best_trial.number,
+        "best_tuning_accuracy": study.best_value,
+        "best_params": trial_params(study.best_trial),
+        "evaluations": {},
+    }
+    for source in ("best", "default"):
+        ev = load_evaluation(case, profile.name, source, results=layout.root)
+        steps = sum(simulated_steps(r.config) for r in ev.records)
+        wall = sum(r.wall_s for r in ev.records)
+        out["evaluations"][source] = {
+            "file": relative(layout.evaluation(ev.name)),
+            "eval_seeds": ev.seeds,
+            "params": ev.params,
+            "summary": {k: v.to_json() for k, v in ev.summary.stats.items()},
+            "diverged": ev.summary.diverged,
+            "run_wall_s_total": wall,
+            "simulated_steps_total": steps,
+            "us_per_simulated_step": 1e6 * wall / steps,
+        }
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--profile", default="paper")
+    ap.add_argument("--results", default="results")
+    ap.add_argument("--out", required=True, help="output path without suffix")
+    args = ap.parse_args()
+    profile = get_profile(args.profile)
+    layout = ResultsLayout(Path(args.results), profile.name)
+    log = json.loads(layout.reproduce_log.read_text())
+    first = log["history"][0]
+    storage = make_storage(None, layout)
+    record = {
+        "what": f"nwnbook reproduce --profile {profile.name}, from an empty results folder",
+        "profile": {
+            "name": profile.name,
+            "trials": profile.trials,
+            "tuning_seeds": list(profile.tuning_seeds),
+            "n_eval_seeds": profile.n_eval_seeds,
+            "n_nodes": profile.n_nodes,
+            "space": profile.space,
+            "ridge_search": first["provenance"]["parameters"].get("ridge_search"),
+        },
+        "total_wall_s": first["provenance"]["wall_s"],
+        "total_cpu_s": first["provenance"]["cpu_s"],
+        "workers": first["provenance"]["parameters"].get("workers"),
+        "steps": first["steps"],
+        "provenance": {k: v for k, v in first["provenance"].items() if k != "command"},
+        "command": f"nwnbook reproduce --profile {profile.name} --results results",
+        "table1": {
+            "markdown": relative(layout.table1.with_suffix(".md")),
+            "json": relative(layout.table1.with_suffix(".json")),
+        },
+        "cases": [case_record(c, profile, layout, storage) for c in CASES],
+    }
+    out = Path(args.out)
+    out.with_suffix(".json").write_text(json.dumps(record, indent=2) + "\n")
+    print(f"wrote {out.with_suffix('.json')}")
+
+
+if __name__ == "__main__":
+    main()
