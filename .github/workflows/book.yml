@@ -1,4 +1,10 @@
-# Build the book (quick profile) and publish it to GitHub Pages on every push to main.
+# Build the book in the paper profile (the paper's protocol: 50 Optuna trials per study,
+# 10 evaluation realisations, T = 500) and publish it to GitHub Pages on every push to
+# main. The results are cached under a key made from the package's source, so a push
+# that changes only prose rebuilds the chapters from the cached results; a change to the
+# package recomputes everything. The timeout is the measured from-scratch time on 2
+# cores (studies/results/2026-12-16-paper-profile.md) plus margin for the tests and
+# the chapters; hosted runners with more cores take less.
 name: book
 
 on:
@@ -18,24 +24,29 @@ concurrency:
 jobs:
   build:
     runs-on: ubuntu-latest
-    timeout-minutes: 90
+    timeout-minutes: 240
     steps:
       - uses: actions/checkout@v4
       - uses: actions/setup-python@v5
         with:
           python-version: "3.11"
+      - name: Results of an earlier build of the same package source
+        uses: actions/cache@v4
+        with:
+          path: results/paper
+          key: results-paper-${{ hashFiles('nwnbook/**/*.py', 'pyproject.toml') }}
       - name: Tests (unit tests and chapters under nbmake)
         run: make test
-      - name: Build the book
-        run: make book PROFILE=quick
+      - name: Build the book (paper profile)
+        run: make book PROFILE=paper
       - name: Keep the results
         uses: actions/upload-artifact@v4
         with:
-          name: results-quick
-          path: results/quick
+          name: results-paper
+          path: results/paper
       - uses: actions/upload-pages-artifact@v3
         with:
-          path: _build/quick/_build/html
+          path: _build/paper/_build/html
 
   deploy:
     needs: build
