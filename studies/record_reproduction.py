@@ -116,8 +116,40 @@ def main() -> None:
         "cases": [case_record(c, profile, layout, storage) for c in CASES],
     }
     out = Path(args.out)
-    out.with_suffix(".json").write_text(json.dumps(record, indent=2) + "\n")
-    print(f"wrote {out.with_suffix('.json')}")
+    text = json.dumps(record, indent=2).replace(str(REPO) + "/", "")
+    out.with_suffix(".json").write_text(text + "\n")
+    out.with_suffix(".md").write_text(markdown(record, layout))
+    print(f"wrote {out.with_suffix('.json')} and .md")
+
+
+def markdown(record: dict, layout: ResultsLayout) -> str:
+    """The record as Markdown: total time, time per step of the protocol, both tables."""
+    lines = [
+        f"# {record['what']}",
+        "",
+        f"Total wall {record['total_wall_s'] / 60:.1f} min, CPU {record['total_cpu_s'] / 60:.1f}"
+        f" min, {record['workers']} workers (commit {record['provenance']['git_commit'][:7]},"
+        f" {record['provenance']['date']}). JSON record beside this file.",
+        "",
+        "| step | wall (min) | finished trials | best tuning accuracy |",
+        "|---|---|---|---|",
+    ]
+    for s in record["steps"]:
+        trials = s.get("finished_trials", "")
+        best = s.get("best_tuning_accuracy")
+        lines.append(
+            f"| {s['step']} | {s['wall_s'] / 60:.1f} | {trials} | "
+            f"{'' if best is None else f'{best:.4f}'} |"
+        )
+    lines += ["", "| case | µs per simulated step (evaluation runs, best) | best parameters |"]
+    lines += ["|---|---|---|"]
+    for c in record["cases"]:
+        ev = c["evaluations"]["best"]
+        params = ", ".join(f"{k} = {v:.4g}" for k, v in c["best_params"].items())
+        cost = f"{ev['us_per_simulated_step']:.0f}"
+        lines.append(f"| {c['method']} τ = {c['tau']} | {cost} | {params} |")
+    table = (layout.base / "table1.md").read_text().replace(str(REPO) + "/", "")
+    return "\n".join(lines) + "\n\n" + table.replace("# Table 1", "## Table 1", 1)
 
 
 if __name__ == "__main__":
