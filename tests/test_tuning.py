@@ -258,3 +258,98 @@ def test_a_grid_study_keeps_each_trials_ridge_and_evaluates_it(tmp_path):
 def test_an_unknown_ridge_search_is_refused(tmp_path):
     with pytest.raises(ValueError, match="ridge_search"):
         tune(Case("nonvn", 18), trials=1, profile="smoke", results=tmp_path, ridge_search="x")
+
+
+def _dead_identity() -> dict:
+    """A worker identity of this host whose process has exited."""
+    import subprocess
+    import sys
+
+    from nwnbook.pipeline.workers import worker_identity
+
+    proc = subprocess.Popen([sys.executable, "-c", "pass"])
+    proc.wait()
+    return {**worker_identity(), "pid": proc.pid}
+
+
+def _interrupted_first_trial(store: str, case: Case) -> str:
+    """A study whose first trial (the defaults) was left RUNNING by a dead process."""
+    from nwnbook.pipeline.tuning import _searched, start_params, study_name
+
+    prof = get_profile("smoke")
+    name = study_name(case, prof.space, prof.name)
+    study = optuna.create_study(
+        study_name=name, storage=make_storage(store, LAYOUT), direction="maximize"
+    )
+    study.enqueue_trial(start_params(case, prof, prof.space))
+    trial = study.ask()
+    for d in _searched(prof.space, case.method, "tpe"):
+        d.suggest(trial)
+    trial.set_user_attr("worker", _dead_identity())
+    return name
+
+
+def test_a_first_trial_killed_while_running_is_run_again(tmp_path):
+    from nwnbook.pipeline.tuning import start_params
+
+    store = str(tmp_path / "s.journal")
+    case = Case("nonvn", 18)
+    name = _interrupted_first_trial(store, case)
+    out = tune(case, trials=2, profile="smoke", storage=store)
+    study = optuna.load_study(study_name=name, storage=make_storage(store, LAYOUT))
+    assert out["recovered"]["failed"] == [0]
+    assert study.trials[0].state == TrialState.FAIL
+    start = start_params(case, get_profile("smoke"), "smoke")
+    retried = [t for t in _complete(tmp_path / "s.journal", name) if t.params == start]
+    assert len(retried) == 1 and retried[0].user_attrs["retry_of"] == 0
+    assert out["best_value"] >= retried[0].value
+
+
+def test_a_failed_first_trial_has_the_defaults_queued_again(tmp_path):
+    from nwnbook.pipeline.tuning import start_params
+
+    store = str(tmp_path / "s.journal")
+    case = Case("nonvn", 21)
+    name = _interrupted_first_trial(store, case)
+    study = optuna.load_study(study_name=name, storage=make_storage(store, LAYOUT))
+    study.tell(0, state=TrialState.FAIL)  # what Ctrl-C leaves
+    tune(case, trials=2, profile="smoke", storage=store)
+    start = start_params(case, get_profile("smoke"), "smoke")
+    assert [t.params for t in _complete(tmp_path / "s.journal", name)].count(start) == 1
+
+
+def test_a_killed_worker_is_reported_and_the_rerun_completes(tmp_path):
+    import os
+    import signal
+    import threading
+    import time
+
+    from nwnbook.errors import NwnbookError
+
+    store = str(tmp_path / "s.journal")
+    case = Case("vn", 18)
+    killed = []
+
+    def kill_first_running_worker():
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and not killed:
+            time.sleep(0.2)
+            try:
+                study = optuna.load_study(
+                    study_name="vn-tau18-smoke-smoke", storage=make_storage(store, LAYOUT)
+                )
+            except KeyError:
+                continue
+            for t in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
+                if "worker" in t.user_attrs:
+                    os.kill(t.user_attrs["worker"]["pid"], signal.SIGKILL)
+                    killed.append(t.number)
+                    return
+
+    killer = threading.Thread(target=kill_first_running_worker)
+    killer.start()
+    with pytest.raises(NwnbookError, match=r"holds \d of 6 finished trials \(worker \d exited"):
+        tune(case, trials=6, profile="smoke", storage=store, workers=2)
+    killer.join()
+    out = tune(case, trials=6, profile="smoke", storage=store, workers=2)
+    assert out["finished_trials"] == 6 and out["recovered"]["failed"] == killed

@@ -14,17 +14,15 @@ for these solves).
 
 from __future__ import annotations
 
-import multiprocessing as mp
-import os
 import time
 from collections.abc import Sequence
 from pathlib import Path
 
-from ..errors import check_int
 from ..task import ExperimentConfig, run_experiment
 from .layout import run_file
 from .provenance import provenance
 from .records import RunRecord
+from .workers import die_with_parent, spawn_context, worker_count
 
 __all__ = ["EVALUATION_SEEDS", "EXPLORATION_SEEDS", "run_many"]
 
@@ -61,7 +59,9 @@ def run_many(
     ----------
     configs : sequence of ExperimentConfig
     workers : int, optional
-        Processes (default: the number of CPUs, at most ``len(configs)``); 1 runs inline.
+        Processes (default: the number of CPUs), at most ``len(configs)`` and the CPUs
+        (:func:`~nwnbook.pipeline.workers.worker_count`); 1 runs inline. Workers die
+        with this process.
     progress : bool
         tqdm bar over the runs.
     save_dir : path, optional
@@ -71,8 +71,7 @@ def run_many(
     from tqdm import tqdm
 
     configs = list(configs)
-    n = workers or min(len(configs), os.cpu_count() or 1)
-    check_int("workers", n, low=1)
+    n = worker_count(workers, len(configs))
     if save_dir is not None:
         Path(save_dir).mkdir(parents=True, exist_ok=True)
     jobs = [(c, None if save_dir is None else str(save_dir)) for c in configs]
@@ -83,7 +82,7 @@ def run_many(
             out.append(_worker(job))
             bar.update(1)
     else:
-        pool = mp.get_context("spawn").Pool(n)
+        pool = spawn_context().Pool(n, initializer=die_with_parent)
         try:
             for rec in pool.imap(_worker, jobs):
                 out.append(rec)

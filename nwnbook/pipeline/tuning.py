@@ -29,15 +29,17 @@ URL (``sqlite:///...``, ``postgresql://user@host/db``) so that workers on
 several machines join one study. A study runs until it holds the requested number of
 *finished* trials; rerunning the same command continues it, and trials that finished
 before an interruption are kept. Local workers (``workers``) split the remaining trials
-between them, so the count is exact; a trial that was running when its worker was
-killed stays ``RUNNING`` in the storage and does not count. Workers on other machines
-stop when the study holds enough finished trials (Optuna's ``MaxTrialsCallback``), so
-they can overshoot by at most one trial each.
+between them, so the count is exact. Interruptions are repaired before more trials run
+(:func:`recover_study`): a trial left ``RUNNING`` by a dead process of this host is
+marked ``FAIL`` and run again, and the defaults are queued again if no trial holds them.
+A worker that dies makes :func:`tune` raise (naming its exit code) instead of
+returning a study short of its budget. Workers on other machines stop when the study
+holds enough finished trials (Optuna's ``MaxTrialsCallback``), so they can overshoot by
+at most one trial each.
 """
 
 from __future__ import annotations
 
-import multiprocessing as mp
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -50,6 +52,7 @@ from ..task.experiment import METHODS, run_ridges
 from .layout import ResultsLayout
 from .profiles import Profile, get_profile
 from .provenance import cpu_clock
+from .workers import die_with_parent, is_alive, spawn_context, worker_count, worker_identity
 
 __all__ = [
     "RIDGE_SEARCHES",
@@ -57,6 +60,7 @@ __all__ = [
     "Dimension",
     "make_storage",
     "objective",
+    "recover_study",
     "start_params",
     "study_name",
     "trial_params",
@@ -331,6 +335,7 @@ def _optimise(work: _StudyWork) -> None:
     )
 
     def run(trial) -> float:
+        trial.set_user_attr("worker", worker_identity())
         params = {d.name: d.suggest(trial) for d in dims}
         t0 = time.perf_counter()
         try:
@@ -344,6 +349,54 @@ def _optimise(work: _StudyWork) -> None:
     stop = optuna.study.MaxTrialsCallback(work.trials, states=_states())
     with threadpool_limits(1):
         study.optimize(run, n_trials=work.quota, callbacks=[stop], show_progress_bar=work.progress)
+
+
+def _optimise_in_child(work: _StudyWork) -> None:
+    """A spawned worker: dies with the ``tune`` that started it, then optimises."""
+    die_with_parent()
+    _optimise(work)
+
+
+def _params_of(trial) -> dict:
+    """The parameters a trial has or was enqueued with."""
+    return dict(trial.params) or dict(trial.system_attrs.get("fixed_params", {}))
+
+
+def _same_params(a: dict, b: dict) -> bool:
+    return a.keys() == b.keys() and all(
+        a[k] == b[k] or (isinstance(a[k], float) and abs(a[k] - b[k]) <= 1e-12 * abs(b[k]))
+        for k in a
+    )
+
+
+def recover_study(study, start: dict) -> dict:
+    """Make an interrupted study whole before more trials run.
+
+    A trial left ``RUNNING`` by a process of this host that no longer exists (killed,
+    or its machine restarted) is marked ``FAIL`` and its parameters are queued again.
+    Then, unless a finished, queued or live trial already has them, the start
+    parameters (:func:`start_params`) are queued, so that a study always evaluates the
+    defaults, however its first trial ended. Trials of other hosts are left alone.
+
+    Returns
+    -------
+    dict
+        ``{"failed": [trial numbers], "requeued_start": bool}``.
+    """
+    from optuna.trial import TrialState
+
+    failed = []
+    for t in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
+        if is_alive(t.user_attrs.get("worker")) is False:
+            study.tell(t.number, state=TrialState.FAIL)
+            study.enqueue_trial(t.params, user_attrs={"retry_of": t.number})
+            failed.append(t.number)
+    keep = (TrialState.COMPLETE, TrialState.PRUNED, TrialState.WAITING, TrialState.RUNNING)
+    trials = study.get_trials(deepcopy=False, states=keep)
+    has_start = any(_same_params(_params_of(t), start) for t in trials)
+    if not has_start:
+        study.enqueue_trial(start)
+    return {"failed": failed, "requeued_start": not has_start and bool(failed or trials)}
 
 
 def tune(
@@ -378,7 +431,9 @@ def tune(
     space : str, optional
         Search space; default the profile's.
     workers : int
-        Local processes on the same study (one BLAS thread each).
+        Local processes on the same study (one BLAS thread each), at most the remaining
+        trials and the CPUs (:func:`~nwnbook.pipeline.workers.worker_count`); they die
+        with this process.
     results : path
         Results root holding the default journal (``<results>/<profile>/optuna.journal``).
     progress : bool
@@ -407,7 +462,6 @@ def tune(
     ridge_search = _check_ridge_search(ridge_search or prof.ridge_search)
     _space(space, case.method)  # validate before any storage is touched
     trials = check_int("trials", prof.trials if trials is None else trials, low=1)
-    workers = check_int("workers", workers, low=1)
     name = name or study_name(case, space, prof.name, ridge_search)
     if storage is None:  # workers get the concrete journal path, whatever their cwd
         storage = str(layout.journal)
@@ -415,10 +469,10 @@ def tune(
     study = optuna.create_study(
         study_name=name, storage=store, direction="maximize", load_if_exists=True
     )
-    if not study.get_trials(deepcopy=False):
-        study.enqueue_trial(start_params(case, prof, space, ridge_search))
+    recovered = recover_study(study, start_params(case, prof, space, ridge_search))
     done = len(study.get_trials(deepcopy=False, states=_states()))
     remaining = max(0, trials - done)
+    workers = worker_count(workers, max(remaining, 1))
     # Each local worker gets its share of the remaining trials, so the study ends with
     # exactly `trials` finished trials; a worker that dies leaves its share to a rerun.
     # The sampler seed is offset by the trials already done, so that a resumed study
@@ -442,17 +496,32 @@ def tune(
         for k, q in enumerate(quotas)
         if q > 0
     ]
+    exits: list[int] = []
     if len(shares) == 1:
         _optimise(shares[0])
     elif shares:
-        ctx = mp.get_context("spawn")
-        procs = [ctx.Process(target=_optimise, args=(w,)) for w in shares]
-        for p in procs:
-            p.start()
-        for p in procs:
-            p.join()
+        ctx = spawn_context()
+        procs = [ctx.Process(target=_optimise_in_child, args=(w,)) for w in shares]
+        try:
+            for p in procs:
+                p.start()
+            for p in procs:
+                p.join()
+        finally:
+            for p in procs:
+                if p.is_alive():
+                    p.kill()
+                    p.join()
+        exits = [p.exitcode for p in procs]
     study = optuna.load_study(study_name=name, storage=store)
     finished = study.get_trials(deepcopy=False, states=_states())
+    if len(finished) < trials:
+        dead = [f"worker {k} exited with code {code}" for k, code in enumerate(exits) if code]
+        raise NwnbookError(
+            f"study {name} holds {len(finished)} of {trials} finished trials"
+            + (f" ({'; '.join(dead)})" if dead else "")
+            + ": rerun the same command to continue (finished trials are kept)"
+        )
     complete = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
     best = study.best_trial if complete else None
     return {
@@ -466,6 +535,7 @@ def tune(
         "best_value": best.value if best else None,
         "best_params": best.params if best else None,
         "trials_run_now": remaining,
+        "recovered": recovered,
         "wall_s": time.perf_counter() - wall0,
         "cpu_s": cpu_clock() - cpu0,
         "trial_wall_s_total": float(sum(t.user_attrs.get("wall_s", 0.0) for t in finished)),
