@@ -353,3 +353,26 @@ def test_a_killed_worker_is_reported_and_the_rerun_completes(tmp_path):
     killer.join()
     out = tune(case, trials=6, profile="smoke", storage=store, workers=2)
     assert out["finished_trials"] == 6 and out["recovered"]["failed"] == killed
+
+
+def test_two_processes_on_one_study_never_repeat_a_parameter_set(tmp_path):
+    import subprocess
+    import sys
+
+    from nwnbook.pipeline.tuning import start_params
+
+    cmd = [sys.executable, "-m", "nwnbook.cli", "tune", "--method", "nonvn", "--tau", "18"]
+    cmd += ["--profile", "smoke", "--trials", "12", "--workers", "1", "--results", str(tmp_path)]
+    procs = [subprocess.Popen(cmd, stdout=subprocess.DEVNULL) for _ in range(2)]
+    assert [p.wait(timeout=600) for p in procs] == [0, 0]
+    store = tmp_path / "smoke" / "optuna.journal"
+    study = optuna.load_study(
+        study_name="nonvn-tau18-smoke-smoke", storage=make_storage(str(store), LAYOUT)
+    )
+    finished = study.get_trials(states=(TrialState.COMPLETE, TrialState.PRUNED))
+    params = [tuple(sorted(t.params.items())) for t in finished]
+    assert 12 <= len(finished) <= 13  # each extra process may overshoot by one
+    assert len(set(params)) == len(params)
+    assert finished[0].number == 0 and finished[0].user_attrs.get("retry_of") is None
+    start = start_params(Case("nonvn", 18), get_profile("smoke"), "smoke")
+    assert finished[0].params == start

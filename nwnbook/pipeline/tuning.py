@@ -41,6 +41,7 @@ at most one trial each.
 from __future__ import annotations
 
 import time
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -61,7 +62,9 @@ __all__ = [
     "make_storage",
     "objective",
     "recover_study",
+    "sampler_seed",
     "start_params",
+    "start_sampler",
     "study_name",
     "trial_params",
     "tune",
@@ -309,10 +312,47 @@ class _StudyWork:
     name: str
     space: str
     sampler_seed: int
+    start: dict
     progress: bool
     prune: bool
     results: str
     ridge_search: str
+
+
+def start_sampler(start: dict, seed: int):
+    """TPE (seeded, constant liar for concurrent workers) whose trial number 0 takes the
+    ``start`` parameters.
+
+    Trial numbers are handed out by the storage, so however many processes start on an
+    empty study at once, exactly one of them evaluates the defaults first; queueing them
+    instead would let every process queue its own copy.
+    """
+    import optuna
+
+    tpe = optuna.samplers.TPESampler(seed=seed, constant_liar=True)
+
+    class StartThenTPE(optuna.samplers.BaseSampler):
+        def infer_relative_search_space(self, study, trial):
+            return {} if trial.number == 0 else tpe.infer_relative_search_space(study, trial)
+
+        def sample_relative(self, study, trial, search_space):
+            return tpe.sample_relative(study, trial, search_space)
+
+        def sample_independent(self, study, trial, param_name, param_distribution):
+            if trial.number == 0 and param_name in start:
+                return start[param_name]
+            return tpe.sample_independent(study, trial, param_name, param_distribution)
+
+        def before_trial(self, study, trial):
+            tpe.before_trial(study, trial)
+
+        def after_trial(self, study, trial, state, values):
+            tpe.after_trial(study, trial, state, values)
+
+        def reseed_rng(self):
+            tpe.reseed_rng()
+
+    return StartThenTPE()
 
 
 def _optimise(work: _StudyWork) -> None:
@@ -330,7 +370,7 @@ def _optimise(work: _StudyWork) -> None:
     study = optuna.load_study(
         study_name=work.name,
         storage=make_storage(work.storage, ResultsLayout(work.results, profile.name)),
-        sampler=optuna.samplers.TPESampler(seed=work.sampler_seed),
+        sampler=start_sampler(work.start, work.sampler_seed),
         pruner=pruner,
     )
 
@@ -349,6 +389,16 @@ def _optimise(work: _StudyWork) -> None:
     stop = optuna.study.MaxTrialsCallback(work.trials, states=_states())
     with threadpool_limits(1):
         study.optimize(run, n_trials=work.quota, callbacks=[stop], show_progress_bar=work.progress)
+
+
+def sampler_seed(seed: int, done: int, worker: int) -> int:
+    """The TPE seed of local worker ``worker`` of a process that found ``done`` finished
+    trials: ``seed`` mixed (``numpy.random.SeedSequence``) with ``done``, ``worker``, this
+    host and this process id."""
+    ident = worker_identity()
+    host = zlib.crc32(ident["host"].encode())
+    mixed = np.random.SeedSequence([seed, done, worker, host, ident["pid"]])
+    return int(mixed.generate_state(1)[0])
 
 
 def _optimise_in_child(work: _StudyWork) -> None:
@@ -374,9 +424,10 @@ def recover_study(study, start: dict) -> dict:
 
     A trial left ``RUNNING`` by a process of this host that no longer exists (killed,
     or its machine restarted) is marked ``FAIL`` and its parameters are queued again.
-    Then, unless a finished, queued or live trial already has them, the start
-    parameters (:func:`start_params`) are queued, so that a study always evaluates the
-    defaults, however its first trial ended. Trials of other hosts are left alone.
+    Then, if the study has trials but none finished, queued or running holds the start
+    parameters (:func:`start_params`), they are queued, so that a study always evaluates
+    the defaults, however its first trial ended (a new study's trial 0 takes them from
+    :func:`start_sampler`). Trials of other hosts are left alone.
 
     Returns
     -------
@@ -392,11 +443,12 @@ def recover_study(study, start: dict) -> dict:
             study.enqueue_trial(t.params, user_attrs={"retry_of": t.number})
             failed.append(t.number)
     keep = (TrialState.COMPLETE, TrialState.PRUNED, TrialState.WAITING, TrialState.RUNNING)
-    trials = study.get_trials(deepcopy=False, states=keep)
-    has_start = any(_same_params(_params_of(t), start) for t in trials)
-    if not has_start:
+    held = any(_same_params(_params_of(t), start) for t in study.get_trials(states=keep))
+    # An empty study needs nothing: its trial number 0 takes the start (start_sampler).
+    requeue = not held and bool(study.get_trials(deepcopy=False))
+    if requeue:
         study.enqueue_trial(start)
-    return {"failed": failed, "requeued_start": not has_start and bool(failed or trials)}
+    return {"failed": failed, "requeued_start": requeue}
 
 
 def tune(
@@ -444,8 +496,10 @@ def tune(
     ridge_search : {"tpe", "grid"}, optional
         How the ridge is searched (:data:`RIDGE_SEARCHES`); default the profile's.
     seed : int
-        Sampler seed; worker ``k`` of a run that finds ``done`` finished trials uses
-        ``seed + done + 1000 k``.
+        Sampler seed, mixed with the finished trials found, the worker's index and its
+        process identity (:func:`sampler_seed`), so that processes working on one study
+        at the same time (several machines running the same command) never replay each
+        other's proposals; TPE's proposals are therefore not reproducible run to run.
 
     Returns
     -------
@@ -469,7 +523,8 @@ def tune(
     study = optuna.create_study(
         study_name=name, storage=store, direction="maximize", load_if_exists=True
     )
-    recovered = recover_study(study, start_params(case, prof, space, ridge_search))
+    start = start_params(case, prof, space, ridge_search)
+    recovered = recover_study(study, start)
     done = len(study.get_trials(deepcopy=False, states=_states()))
     remaining = max(0, trials - done)
     workers = worker_count(workers, max(remaining, 1))
@@ -487,7 +542,8 @@ def tune(
             storage=storage,
             name=name,
             space=space,
-            sampler_seed=seed + done + 1000 * k,
+            sampler_seed=sampler_seed(seed, done, k),
+            start=start,
             progress=progress and k == 0,
             prune=prune,
             results=str(results),
