@@ -247,8 +247,9 @@ def _cmd_reproduce(args) -> int:
         progress=not args.quiet,
         ridge_search=args.ridge_search,
     )
-    print(Path(record["table"]).read_text())
-    log = ResultsLayout(args.results, args.profile).reproduce_log
+    layout = ResultsLayout(args.results, args.profile)
+    print((layout.base / record["table"]).read_text())
+    log = layout.reproduce_log
     print(f"total wall {record['provenance']['wall_s']:.0f} s; steps in {log}")
     return 0
 

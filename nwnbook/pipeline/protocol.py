@@ -124,17 +124,22 @@ def run_cached(
     """Run ``configs`` and save them as evaluation ``name``, or read it back.
 
     An existing file is reused when it has this
-    :data:`~nwnbook.pipeline.records.EVALUATION_FORMAT` and exactly
-    these run configurations (unless ``force``). Trajectories are saved under
-    ``layout.runs(source)``.
+    :data:`~nwnbook.pipeline.records.EVALUATION_FORMAT`, still matches its digest,
+    holds exactly these run configurations and every run file it names is present and
+    unchanged (unless ``force``); anything else is recomputed. Trajectories are saved
+    under ``layout.runs(source)``.
     """
     path = layout.evaluation(name)
     if path.exists() and not force:
         try:
-            cached = Evaluation.load(path)  # another format or a damaged file: recompute
+            cached = Evaluation.load(path)  # another format, damaged or edited: recompute
         except NwnbookError:
             cached = None
-        if cached is not None and cached.configs == list(configs):
+        if (
+            cached is not None
+            and cached.configs == list(configs)
+            and not cached.damaged_runs(layout)
+        ):
             return cached
     wall0, cpu0 = time.perf_counter(), cpu_clock()
     records = run_many(configs, workers=workers, progress=progress, save_dir=layout.runs(source))
@@ -256,6 +261,7 @@ def reproduce(
         if s not in SOURCES:
             raise NwnbookError(f"sources must be among {', '.join(SOURCES)}; got {s!r}")
     n = workers or os.cpu_count() or 1
+    history = _history(layout.reproduce_log)  # a damaged log is refused before any work
     wall0, cpu0 = time.perf_counter(), cpu_clock()
     steps: list[dict] = []
     evaluations: list[Evaluation] = []
@@ -313,13 +319,29 @@ def reproduce(
     table = write_tables(evaluations, layout.table1, meta)
     record = {
         "profile": prof.name,
-        "table": str(table),
+        "table": table.name,
         "steps": steps,
         "provenance": provenance(
             meta, wall_s=time.perf_counter() - wall0, cpu_s=cpu_clock() - cpu0
         ),
     }
     log = layout.reproduce_log
-    history = json.loads(log.read_text()).get("history", []) if log.exists() else []
-    log.write_text(json.dumps({**record, "history": [*history, record]}, indent=2))
+    tmp = log.with_name(log.name + ".tmp")
+    tmp.write_text(json.dumps({**record, "history": [*history, record]}, indent=2))
+    tmp.replace(log)
     return record
+
+
+def _history(log: Path) -> list[dict]:
+    """The earlier records of ``reproduce.json`` (none when it does not exist)."""
+    if not log.exists():
+        return []
+    try:
+        history = json.loads(log.read_text()).get("history", [])
+    except (json.JSONDecodeError, UnicodeDecodeError, AttributeError) as exc:
+        raise NwnbookError(
+            f"{log} is damaged ({exc}); move it aside (it only logs earlier runs) and rerun"
+        ) from None
+    if not isinstance(history, list):
+        raise NwnbookError(f"{log} is damaged: its history is not a list; move it aside")
+    return history

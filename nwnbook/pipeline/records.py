@@ -14,6 +14,7 @@ True
 
 from __future__ import annotations
 
+import hashlib
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -25,12 +26,36 @@ from ..task import Case, ExperimentConfig, ExperimentResult, metric_key
 from ..task.metrics import summary_keys
 from ..task.series import series_from_dict
 
-__all__ = ["EVALUATION_FORMAT", "Evaluation", "RunRecord", "Stat", "Summary"]
+__all__ = [
+    "EVALUATION_FORMAT",
+    "Evaluation",
+    "RunRecord",
+    "Stat",
+    "Summary",
+    "content_digest",
+    "file_digest",
+]
 
 EVALUATION_FORMAT = 3
 """Version of the evaluation files; a file of another version is recomputed
 (2: a divergence after step 100 no longer voids the T = 100 metrics; 3: typed records,
 series sources and metric windows in the configuration)."""
+
+
+def file_digest(path: str | Path) -> str:
+    """SHA-256 (hex) of a file's bytes."""
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def content_digest(data: dict) -> str:
+    """SHA-256 (hex) of a JSON record's content (canonical: sorted keys), its own
+    ``digest`` entry left out."""
+    body = {k: v for k, v in data.items() if k != "digest"}
+    return hashlib.sha256(json.dumps(body, sort_keys=True).encode()).hexdigest()
 
 
 @dataclass(frozen=True)
@@ -90,6 +115,9 @@ class RunRecord:
         Fraction of junctions ON at the end.
     file : str or None
         The saved trajectories (``.npz``, relative to the evaluation's runs folder).
+    file_sha256 : str or None
+        SHA-256 of that file when it was written (:func:`file_digest`); the results cache
+        reuses a run only while its file still has it.
     """
 
     config: ExperimentConfig
@@ -99,6 +127,7 @@ class RunRecord:
     solver: str
     on_fraction_end: float
     file: str | None = None
+    file_sha256: str | None = None
 
     def metric(self, name: str, window: int | None = None):
         """The value of metric ``name`` over ``window`` steps (None: an unwindowed one)."""
@@ -110,7 +139,13 @@ class RunRecord:
         return self.metric("accuracy", self.config.score_window)
 
     @classmethod
-    def of(cls, result: ExperimentResult, cpu_s: float, file: str | None = None) -> RunRecord:
+    def of(
+        cls,
+        result: ExperimentResult,
+        cpu_s: float,
+        file: str | None = None,
+        file_sha256: str | None = None,
+    ) -> RunRecord:
         """The record of a finished run."""
         return cls(
             config=result.config,
@@ -120,6 +155,7 @@ class RunRecord:
             solver=result.info["solver"],
             on_fraction_end=result.info["on_fraction_end"],
             file=file,
+            file_sha256=file_sha256,
         )
 
     def to_json(self) -> dict:
@@ -133,6 +169,7 @@ class RunRecord:
             "solver": self.solver,
             "on_fraction_end": self.on_fraction_end,
             "file": self.file,
+            "file_sha256": self.file_sha256,
         }
 
     @classmethod
@@ -325,10 +362,15 @@ class Evaluation:
         )
 
     def save(self, path: str | Path) -> Path:
-        """Write the evaluation as JSON."""
+        """Write the evaluation as JSON, with the digest of its content
+        (:func:`content_digest`), through a temporary file (never half-written)."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(json.dumps(self.to_json(), indent=2))
+        data = self.to_json()
+        data["digest"] = content_digest(data)
+        tmp = path.with_name(path.name + ".tmp")
+        tmp.write_text(json.dumps(data, indent=2))
+        tmp.replace(path)
         return path
 
     @classmethod
@@ -344,9 +386,25 @@ class Evaluation:
                     f"{path} has format {data.get('format')!r}, not {EVALUATION_FORMAT}; "
                     "rerun the evaluation"
                 )
+            if "digest" in data and data["digest"] != content_digest(data):
+                raise NwnbookError(
+                    f"{path} was changed after it was written (its content no longer "
+                    "matches its digest); delete it to recompute the evaluation"
+                )
             return cls.from_json(data)
-        except (json.JSONDecodeError, KeyError, TypeError) as exc:
+        except (json.JSONDecodeError, UnicodeDecodeError, KeyError, TypeError) as exc:
             raise NwnbookError(f"{path} cannot be read as an evaluation: {exc!r}") from None
+
+    def damaged_runs(self, layout) -> list[str]:
+        """The saved run files that are missing or no longer match their digest."""
+        bad = []
+        for r in self.records:
+            if r.file is None:
+                continue
+            path = layout.runs(self.source) / r.file
+            if not path.exists() or (r.file_sha256 and file_digest(path) != r.file_sha256):
+                bad.append(str(path))
+        return bad
 
     def load_run(self, record: RunRecord, layout) -> ExperimentResult:
         """The saved trajectories of one of this evaluation's runs."""

@@ -21,7 +21,7 @@ from pathlib import Path
 from ..task import ExperimentConfig, run_experiment
 from .layout import run_file
 from .provenance import provenance
-from .records import RunRecord
+from .records import RunRecord, file_digest
 from .workers import die_with_parent, spawn_context, worker_count
 
 __all__ = ["EVALUATION_SEEDS", "EXPLORATION_SEEDS", "run_many"]
@@ -40,11 +40,11 @@ def _worker(job: tuple[ExperimentConfig, str | None]) -> RunRecord:
     with threadpool_limits(1):
         result = run_experiment(config)
     cpu = time.process_time() - cpu0
-    name = None
-    if save_dir is not None:
-        name = run_file(config)
-        result.save(Path(save_dir) / name, provenance=provenance(config.to_dict()))
-    return RunRecord.of(result, cpu_s=cpu, file=name)
+    if save_dir is None:
+        return RunRecord.of(result, cpu_s=cpu)
+    name = run_file(config)
+    path = result.save(Path(save_dir) / name, provenance=provenance(config.to_dict()))
+    return RunRecord.of(result, cpu_s=cpu, file=name, file_sha256=file_digest(path))
 
 
 def run_many(

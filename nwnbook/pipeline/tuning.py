@@ -40,6 +40,7 @@ at most one trial each.
 
 from __future__ import annotations
 
+import json
 import time
 import zlib
 from dataclasses import dataclass
@@ -189,7 +190,10 @@ def study_name(case: Case, space: str, profile: str, ridge_search: str = "tpe") 
 
 
 def make_storage(storage: str | None, layout: ResultsLayout):
-    """An Optuna storage: the layout's journal file, or the given URL / journal file path."""
+    """An Optuna storage: the layout's journal file, or the given URL / journal file path.
+
+    A journal is read at once; a damaged one is refused, naming the file.
+    """
     import optuna
 
     if storage is None:
@@ -202,7 +206,16 @@ def make_storage(storage: str | None, layout: ResultsLayout):
     else:
         path = Path(storage)
     path.parent.mkdir(parents=True, exist_ok=True)
-    return optuna.storages.JournalStorage(optuna.storages.journal.JournalFileBackend(str(path)))
+    try:
+        backend = optuna.storages.journal.JournalFileBackend(str(path))
+        store = optuna.storages.JournalStorage(backend)
+        store.get_all_studies()  # reads the whole journal now, so damage is found here
+    except (json.JSONDecodeError, UnicodeDecodeError, KeyError) as exc:
+        raise NwnbookError(
+            f"{path}: the Optuna journal is damaged ({exc}); move it aside to start the "
+            "studies again (its finished trials cannot be read)"
+        ) from None
+    return store
 
 
 def objective(
