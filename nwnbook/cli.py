@@ -42,6 +42,16 @@ def _positive_float(text: str) -> float:
     return value
 
 
+def _out_file(text: str) -> Path:
+    """An ``--out`` path, checked for writability before any work starts."""
+    from .files import check_writable
+
+    try:
+        return check_writable(Path(text), "--out")
+    except NwnbookError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
 def _network_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--nodes", type=_positive_int, default=500, help="nodes (wires), default 500")
     p.add_argument("--seed", type=_nonneg_int, default=0, help="network seed, default 0")
@@ -295,7 +305,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("network", help="generate (or load) a network and print its statistics")
     _network_args(p)
     p.add_argument("--json", action="store_true", help="print JSON")
-    p.add_argument("--out", type=Path, help="save the network (.npz)")
+    p.add_argument("--out", type=_out_file, help="save the network (.npz)")
     p.set_defaults(func=_cmd_network)
 
     p = sub.add_parser("simulate", help="drive a network and save the run (.npz)")
@@ -322,7 +332,7 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="stop decaying states at zero instead of the published sgn(lambda)",
     )
-    p.add_argument("--out", type=Path, help="save the run (.npz)")
+    p.add_argument("--out", type=_out_file, help="save the run (.npz)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_simulate)
 
@@ -345,7 +355,7 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument(flag, type=kind, default=None, help=f"override {name}")
     p.add_argument("--bias", action="store_true", help="fit an unpenalised readout intercept")
     p.add_argument("--json", action="store_true", help="print everything as JSON")
-    p.add_argument("--out", type=Path, help="save trajectories and metrics (.npz)")
+    p.add_argument("--out", type=_out_file, help="save trajectories and metrics (.npz)")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(func=_cmd_predict)
 
@@ -410,7 +420,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="independent realisations run at once for the throughput line",
     )
     p.add_argument("--json", action="store_true", help="print the records as JSON")
-    p.add_argument("--out", type=Path, help="also write the full result (JSON)")
+    p.add_argument("--out", type=_out_file, help="also write the full result (JSON)")
     p.set_defaults(func=_cmd_bench)
     return parser
 
@@ -428,6 +438,9 @@ def main(argv: list[str] | None = None) -> int:
     except NwnbookError as exc:  # bad input: one clear line, no traceback
         print(f"nwnbook {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:  # finished trials and evaluations are kept
+        print(f"nwnbook {args.command}: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

@@ -20,9 +20,10 @@ nwnbook.errors.NwnbookError: n_inputs must be an integer >= 1, got 0
 from __future__ import annotations
 
 import math
+import os
 from numbers import Integral, Real
 
-__all__ = ["NwnbookError", "check_int", "check_real"]
+__all__ = ["NwnbookError", "check_int", "check_memory", "check_real"]
 
 
 class NwnbookError(ValueError):
@@ -80,3 +81,22 @@ def check_real(
             f"{name} must be a finite number{' ' * bool(bounds)}{bounds}{suffix}, got {value!r}"
         )
     return float(value)
+
+
+def physical_memory() -> int:
+    """Bytes of physical memory of this machine (0 when the system does not say)."""
+    try:
+        return os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return 0
+
+
+def check_memory(what: str, nbytes: float, fraction: float = 0.8) -> None:
+    """Refuse, before allocating, work whose arrays need more than ``fraction`` of the
+    machine's memory; the message gives the estimate (``what`` says what needs it)."""
+    total = physical_memory()
+    if total and nbytes > fraction * total:
+        raise NwnbookError(
+            f"{what} needs about {nbytes / 2**30:,.1f} GiB, more than this machine's "
+            f"{total / 2**30:,.1f} GiB allows; ask for less"
+        )

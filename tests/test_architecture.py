@@ -61,7 +61,11 @@ def _imported(module: str) -> set[str]:
     return {m for m in out if m.startswith("nwnbook")}
 
 
-RANK = {"nwnbook.errors": 0, **{layer: i + 1 for i, layer in enumerate(LAYERS)}}
+RANK = {
+    "nwnbook.errors": 0,
+    "nwnbook.files": 0,
+    **{layer: i + 1 for i, layer in enumerate(LAYERS)},
+}
 RANK["nwnbook.cli"] = len(LAYERS) + 1
 
 

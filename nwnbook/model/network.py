@@ -27,9 +27,15 @@ import scipy.sparse as sp
 import scipy.sparse.csgraph as csgraph
 from scipy import stats
 
-from ..errors import NwnbookError, check_int
+from ..errors import NwnbookError, check_int, check_memory
+from ..files import npz_path, open_npz
+
+BYTES_PER_WIRE = 16_000
+"""Working memory of the wire drop per wire (the block-wise crossing test), for the
+size checks that refuse a network this machine cannot hold."""
 
 __all__ = [
+    "BYTES_PER_WIRE",
     "PAPER_DEGREE_SD",
     "PAPER_EDGES",
     "PAPER_NODES",
@@ -287,13 +293,14 @@ class NanowireNetwork:
                 arrays[name] = value
         info = {"box_um": self.box_um, "seed": self.seed, "source": self.source, "meta": self.meta}
         arrays["info_json"] = np.array(json.dumps(info))
+        path = npz_path(path)
         np.savez_compressed(path, **arrays)
-        return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
+        return path
 
     @classmethod
     def load(cls, path: str | Path) -> NanowireNetwork:
-        """Read a network written by :meth:`save`."""
-        with np.load(Path(path), allow_pickle=False) as f:
+        """Read a network written by :meth:`save` (damage is reported naming the file)."""
+        with open_npz(path, "a network file") as f:
             if "edges" not in f or "n_nodes" not in f:
                 raise NwnbookError(f"{path} is not an nwnbook network file (needs edges, n_nodes)")
             info = json.loads(str(f["info_json"])) if "info_json" in f else {}
@@ -426,6 +433,7 @@ def drop_wires(n_wires: int, seed: int, drop: WireDrop | None = None) -> Nanowir
     """
     check_int("n_wires", n_wires, low=2)
     check_int("seed", seed, low=0)
+    check_memory(f"dropping {n_wires:,} wires", BYTES_PER_WIRE * n_wires)
     drop = drop or WireDrop.for_nodes(n_wires)
     rng = np.random.default_rng(seed)
     centres, angles, lengths = _draw_wires(n_wires, drop, rng)
@@ -523,6 +531,7 @@ def paper_network(
     """
     check_int("n_nodes", n_nodes, low=10)
     check_int("seed", seed, low=0)
+    check_memory(f"a network of {n_nodes:,} nodes", 2 * BYTES_PER_WIRE * n_nodes)
     check_int("max_attempts", max_attempts, low=1)
     if not (0 < edge_tolerance < 1):
         raise NwnbookError(f"edge_tolerance must lie in (0, 1), got {edge_tolerance!r}")

@@ -50,7 +50,8 @@ from typing import NamedTuple
 import numba
 import numpy as np
 
-from ..errors import NwnbookError, check_int, check_real
+from ..errors import NwnbookError, check_int, check_memory, check_real
+from ..files import npz_path, open_npz
 from . import preconditioners
 from .electrodes import check_electrodes
 from .junction import JunctionParams, g_scalar, step_scalar
@@ -249,7 +250,7 @@ class SimulationResult:
         The file alone is enough to re-check Kirchhoff's law at every recorded step
         (:func:`nwnbook.model.laplacian.kcl_residual` with ``conductance`` and ``edges``).
         """
-        path = Path(path)
+        path = npz_path(path)
         np.savez_compressed(
             path,
             **{name: getattr(self, name) for name in self._ARRAYS},
@@ -258,28 +259,20 @@ class SimulationResult:
             refactors=np.array(self.refactors),
             params_json=np.array(json.dumps(provenance or {})),
         )
-        return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
+        return path
 
     @classmethod
     def load(cls, path: str | Path) -> tuple[SimulationResult, dict]:
         """Read a run written by :meth:`save`: the result and its provenance record."""
-        path = Path(path)
-        if not path.exists():
-            raise NwnbookError(f"{path}: no such simulation file")
-        try:
-            with np.load(path, allow_pickle=False) as f:
-                missing = [k for k in (*cls._ARRAYS, "dt", "params_json") if k not in f]
-                if missing:
-                    raise NwnbookError(
-                        f"{path} is not an nwnbook simulation file (missing {', '.join(missing)})"
-                    )
-                arrays = {name: f[name] for name in cls._ARRAYS}
-                result = cls(dt=float(f["dt"]), refactors=int(f.get("refactors", 0)), **arrays)
-                return result, json.loads(str(f["params_json"]))
-        except (OSError, ValueError) as exc:
-            if isinstance(exc, NwnbookError):
-                raise
-            raise NwnbookError(f"{path} cannot be read as a simulation file: {exc}") from exc
+        with open_npz(path, "a simulation file") as f:
+            missing = [k for k in (*cls._ARRAYS, "dt", "params_json") if k not in f]
+            if missing:
+                raise NwnbookError(
+                    f"{path} is not an nwnbook simulation file (missing {', '.join(missing)})"
+                )
+            arrays = {name: f[name] for name in cls._ARRAYS}
+            result = cls(dt=float(f["dt"]), refactors=int(f.get("refactors", 0)), **arrays)
+            return result, json.loads(str(f["params_json"]))
 
 
 def default_drive(
@@ -539,6 +532,12 @@ class Simulator:
         if not np.all(np.isfinite(d)):
             bad = np.argwhere(~np.isfinite(d))[0]
             raise NwnbookError(f"drive must be finite; found {d[tuple(bad)]} at step {bad[0]}")
+        if np.max(np.abs(d)) > _V_MAX:
+            bad = np.unravel_index(np.argmax(np.abs(d)), d.shape)
+            raise NwnbookError(
+                f"drive voltages must lie in [-{_V_MAX:g}, {_V_MAX:g}] V; found {d[bad]:g} V "
+                f"at step {bad[0]}"
+            )
         return np.ascontiguousarray(d)
 
     def _advance(self, drive: np.ndarray, substeps: int, rec: _Recorder) -> None:
@@ -638,6 +637,7 @@ class RecordArrays(NamedTuple):
 
 
 _V_FLOOR = 1e-6  # V: smallest voltage scale of the solver tolerance
+_V_MAX = 1e6  # V: largest drive voltage accepted (real devices use a few volts)
 _DONE, _REFRESH, _NOT_CONVERGED = 0, 1, 2
 """Status codes of the compiled loop: finished; refresh the preconditioner; not converged."""
 
@@ -669,6 +669,8 @@ class _Recorder:
             nodes = np.asarray(record.nodes, dtype=np.int64)
             if nodes.ndim != 1 or (nodes.size and (nodes.min() < 0 or nodes.max() >= n)):
                 raise NwnbookError(f"Record.nodes must be node indices in [0, {n - 1}]")
+        per_row = nodes.size + e * (record.conductance + record.junction_state) + 2
+        check_memory(f"recording {rows:,} steps", 8.0 * rows * (per_row + sim.inputs.size))
         self.sim = sim
         self.nodes = nodes
         self.row = 0

@@ -199,6 +199,11 @@ def make_storage(storage: str | None, layout: ResultsLayout):
     if storage is None:
         path = layout.journal
     elif "://" in storage:
+        if storage.rstrip("/") == "sqlite:" or storage.endswith(":memory:"):
+            raise NwnbookError(
+                f"storage {storage!r} is in memory: it would vanish with this process and "
+                "cannot be shared by workers; use a file (sqlite:///studies.db) or a server"
+            )
         try:
             return optuna.storages.RDBStorage(storage)
         except Exception as exc:  # sqlalchemy errors of every kind: bad URL, no server

@@ -51,10 +51,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import NwnbookError, check_int, check_real
+from ..errors import NwnbookError, check_int, check_memory, check_real
+from ..files import npz_path, open_npz
 from ..model import JunctionParams, NanowireNetwork, Record, Simulator, SolverOptions
 from ..model.electrodes import choose_electrodes, free_nodes, n_free
-from ..model.network import paper_network
+from ..model.network import BYTES_PER_WIRE, paper_network
 from .inputs import InputMap, InputScheme, Normaliser, make_input_map
 from .mackey_glass import MackeyGlass
 from .metrics import JS_MAX, floors, js_distance, metric_key, nrmse, valid_prediction_time
@@ -187,6 +188,14 @@ class ExperimentConfig:
             check_int("nonvn_nodes (None or)", self.nonvn_nodes, 1, free)
         if self.method == "vn":
             check_int("n_readout (free nodes)", self.n_readout, 1, free)
+        steps = (self.washout + self.t_train + 1 + self.horizon) * self.substeps
+        readout = self.n_readout if self.method == "vn" else (self.nonvn_nodes or free)
+        features = readout * self.substeps
+        check_memory(
+            f"a run of {steps:,} simulated steps with {features:,} readout features",
+            8.0 * (steps * readout + self.t_train * features + min(features, self.t_train) ** 2)
+            + 2 * BYTES_PER_WIRE * self.n_nodes,
+        )
 
     @property
     def substeps(self) -> int:
@@ -258,7 +267,7 @@ class ExperimentResult:
 
     def save(self, path: str | Path, provenance: dict | None = None) -> Path:
         """Write the trajectories and the JSON record (with ``provenance``) to ``path`` (.npz)."""
-        path = Path(path)
+        path = npz_path(path)
         record = {**self.to_json(), "provenance": provenance or {}}
         np.savez_compressed(
             path,
@@ -270,15 +279,9 @@ class ExperimentResult:
     @classmethod
     def load(cls, path: str | Path) -> ExperimentResult:
         """Read a run written by :meth:`save` (a clear error for a missing or damaged file)."""
-        path = Path(path)
-        if not path.exists():
-            raise NwnbookError(f"{path}: no such run file")
-        try:
-            with np.load(path, allow_pickle=False) as f:
-                arrays = {name: f[name] for name in cls._ARRAYS}
-                record = json.loads(str(f["result_json"]))
-        except (OSError, ValueError, KeyError) as exc:
-            raise NwnbookError(f"{path} cannot be read as a run file: {exc}") from None
+        with open_npz(path, "a run file") as f:
+            arrays = {name: f[name] for name in cls._ARRAYS}
+            record = json.loads(str(f["result_json"]))
         return cls(
             config=ExperimentConfig.from_dict(record["config"]),
             metrics=record["metrics"],
@@ -323,6 +326,13 @@ def _drive(c: ExperimentConfig, network: NanowireNetwork | None) -> _Drive:
     )
     m_total = c.washout + c.t_train + 1
     y = c.series.generate(m_total + c.horizon + _CALIBRATION_OFFSET + c.horizon)
+    for part, values in (("training", y[:m_total]), ("score", y[m_total:][: c.score_window])):
+        if np.ptp(values) == 0:  # found before anything is simulated
+            raise NwnbookError(
+                f"series {c.series.label} is constant over the {part} window (it settles "
+                "to a fixed point), so its NRMSE is undefined; choose another series "
+                "(for Mackey-Glass, a larger tau)"
+            )
     norm = Normaliser.fit(y[:m_total], c.normalisation)
     return _Drive(net, inputs, ground, nodes, imap, y, norm.forward(y), norm, m_total)
 
