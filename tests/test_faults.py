@@ -107,7 +107,7 @@ def test_a_series_that_settles_to_a_constant_is_refused_before_simulating(monkey
         (lambda: paper_network(0, n_nodes=10**11), "a network of 100,000,000,000 nodes needs"),
         (
             lambda: ExperimentConfig("nonvn", 18, n_nodes=40, n_inputs=4, horizon=10**11),
-            "simulated steps with",
+            "simulated steps",
         ),
         (
             lambda: Simulator(

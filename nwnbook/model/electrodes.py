@@ -67,7 +67,10 @@ def check_electrodes(
     """
     result = []
     for name, idx in (("inputs", inputs), ("ground", ground)):
-        arr = np.asarray(idx)
+        try:
+            arr = np.asarray(idx)
+        except ValueError:  # ragged nesting
+            arr = np.asarray(None)
         if arr.ndim != 1 or arr.size == 0:
             raise NwnbookError(f"{name} must be a non-empty 1-D list of node indices, got {idx!r}")
         if not np.issubdtype(arr.dtype, np.integer):

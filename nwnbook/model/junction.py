@@ -150,7 +150,7 @@ class JunctionParams:
         )
         for name in positive:
             check_real(f"JunctionParams.{name}", getattr(self, name), low=0, low_open=True)
-        check_real("JunctionParams.v_reset", self.v_reset, low=0, high=self.v_set, unit="V")
+        check_real("JunctionParams.v_reset (<= v_set)", self.v_reset, 0, self.v_set, unit="V")
         if self.lambda_max < self.lambda_crit:
             raise NwnbookError(
                 f"JunctionParams.lambda_max must be >= lambda_crit={self.lambda_crit}, "

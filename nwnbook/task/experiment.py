@@ -176,23 +176,26 @@ class ExperimentConfig:
         }
         for name, low in ints.items():
             check_int(name, getattr(self, name), low=low)
-        check_int("long_window", self.long_window, low=max(8, self.score_window))
-        check_int("horizon", self.horizon, low=max(10, self.score_window))
+        check_int("long_window (>= score_window)", self.long_window, max(8, self.score_window))
+        check_int("horizon (>= score_window)", self.horizon, low=max(10, self.score_window))
         highs = {"dt": 10.0, "period": 10.0, "divergence_bound": 1e6, "vpt_threshold": 10.0}
         for name, high in highs.items():
             check_real(name, getattr(self, name), 0, high, low_open=True)
         check_real("ridge", self.ridge, low=0)
         InputScheme(self.scheme, self.alpha, self.normalisation)  # validates those three
         free = n_free(self.n_nodes, self.n_inputs, self.n_ground)
+        limit = "<= free nodes = n_nodes - n_inputs - n_ground"
         if self.nonvn_nodes is not None:
-            check_int("nonvn_nodes (None or)", self.nonvn_nodes, 1, free)
+            check_int(f"nonvn_nodes (None or {limit})", self.nonvn_nodes, 1, free)
         if self.method == "vn":
-            check_int("n_readout (free nodes)", self.n_readout, 1, free)
+            check_int(f"n_readout ({limit})", self.n_readout, 1, free)
         steps = (self.washout + self.t_train + 1 + self.horizon) * self.substeps
         readout = self.n_readout if self.method == "vn" else (self.nonvn_nodes or free)
         features = readout * self.substeps
+        size = "n_readout x n_virtual" if self.method == "vn" else "nonvn_nodes or free nodes"
         check_memory(
-            f"a run of {steps:,} simulated steps with {features:,} readout features",
+            f"a run on n_nodes={self.n_nodes:,} with {steps:,} simulated steps ((washout + "
+            f"t_train + 1 + horizon) x substeps) and {features:,} features ({size})",
             8.0 * (steps * readout + self.t_train * features + min(features, self.t_train) ** 2)
             + 2 * BYTES_PER_WIRE * self.n_nodes,
         )

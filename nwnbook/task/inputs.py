@@ -55,7 +55,9 @@ class InputScheme:
 
     def __post_init__(self) -> None:
         if self.kind not in SCHEMES:
-            raise NwnbookError(f"InputScheme.kind must be one of {SCHEMES}, got {self.kind!r}")
+            raise NwnbookError(
+                f"input scheme (InputScheme.kind) must be one of {SCHEMES}, got {self.kind!r}"
+            )
         if self.normalisation not in NORMALISATIONS:
             raise NwnbookError(
                 f"InputScheme.normalisation must be one of {NORMALISATIONS}, "
