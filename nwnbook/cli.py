@@ -52,6 +52,18 @@ def _out_file(text: str) -> Path:
         raise argparse.ArgumentTypeError(str(exc)) from None
 
 
+def _results_dir(text: str) -> Path:
+    """A ``--results`` root: created if missing, and checked for writability."""
+    path = Path(text)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise argparse.ArgumentTypeError(f"cannot create {path}: {exc.strerror}") from None
+    if not os.access(path, os.W_OK):
+        raise argparse.ArgumentTypeError(f"{path} cannot be written (no write permission)")
+    return path
+
+
 def _network_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--nodes", type=_positive_int, default=500, help="nodes (wires), default 500")
     p.add_argument("--seed", type=_nonneg_int, default=0, help="network seed, default 0")
@@ -276,7 +288,7 @@ def _protocol_args(p: argparse.ArgumentParser, workers_default: int | None = Non
         default=workers_default,
         help=f"local processes (default: {workers_default or 'all CPUs'})",
     )
-    p.add_argument("--results", type=Path, default=Path("results"), help="results root")
+    p.add_argument("--results", type=_results_dir, default=Path("results"), help="results root")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.add_argument(
         "--ridge-search",

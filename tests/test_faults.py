@@ -124,3 +124,12 @@ def test_work_too_large_for_memory_is_refused_with_the_estimate(make, message):
 
 def test_check_memory_lets_small_work_through():
     check_memory("a little", 1024)
+
+
+def test_a_results_root_that_cannot_be_created_is_refused_before_the_work(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a directory")
+    with pytest.raises(SystemExit) as exit_:
+        main(["reproduce", "--profile", "smoke", "--results", str(blocker / "results")])
+    assert exit_.value.code == 2
+    assert f"cannot create {blocker / 'results'}" in _error(capsys)

@@ -376,3 +376,11 @@ def test_two_processes_on_one_study_never_repeat_a_parameter_set(tmp_path):
     assert finished[0].number == 0 and finished[0].user_attrs.get("retry_of") is None
     start = start_params(Case("nonvn", 18), get_profile("smoke"), "smoke")
     assert finished[0].params == start
+
+
+def test_database_storages_fail_and_retry_trials_whose_process_died(tmp_path):
+    from nwnbook.pipeline.tuning import HEARTBEAT_S
+
+    store = make_storage(f"sqlite:///{tmp_path / 's.db'}", LAYOUT)
+    assert store.get_heartbeat_interval() == HEARTBEAT_S
+    assert store.get_heartbeat_stale_trial_callback() is not None

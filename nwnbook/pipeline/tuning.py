@@ -42,6 +42,7 @@ from __future__ import annotations
 
 import json
 import time
+import warnings
 import zlib
 from dataclasses import dataclass
 from pathlib import Path
@@ -205,7 +206,17 @@ def make_storage(storage: str | None, layout: ResultsLayout):
                 "cannot be shared by workers; use a file (sqlite:///studies.db) or a server"
             )
         try:
-            return optuna.storages.RDBStorage(storage)
+            # Heartbeats let any worker fail, and queue again, a trial whose process died
+            # on any machine (Optuna checks them before each trial it starts).
+            warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+            return optuna.storages.RDBStorage(
+                storage,
+                heartbeat_interval=HEARTBEAT_S,
+                grace_period=4 * HEARTBEAT_S,
+                heartbeat_stale_trial_callback=optuna.storages.RetryHeartbeatStaleTrialCallback(
+                    max_retry=3
+                ),
+            )
         except Exception as exc:  # sqlalchemy errors of every kind: bad URL, no server
             raise NwnbookError(f"storage {storage!r} cannot be used: {exc}") from exc
     else:
@@ -278,6 +289,9 @@ def objective(
     return value, info(k)
 
 
+HEARTBEAT_S = 30
+"""Heartbeat interval (s) of trials in database storages; a trial silent for four
+intervals is failed and queued again (at most three times)."""
 PRUNE_STARTUP = 8
 """Trials that finish unpruned before the median pruner starts (per study)."""
 FINISHED = ("COMPLETE", "PRUNED")
