@@ -475,7 +475,12 @@ def recover_study(study, start: dict) -> dict:
             study.enqueue_trial(t.params, user_attrs={"retry_of": t.number})
             failed.append(t.number)
     keep = (TrialState.COMPLETE, TrialState.PRUNED, TrialState.WAITING, TrialState.RUNNING)
-    held = any(_same_params(_params_of(t), start) for t in study.get_trials(states=keep))
+    # Trial 0 takes the start parameters (start_sampler), even before it has suggested
+    # them, so it holds them unless it failed.
+    held = any(
+        t.number == 0 or _same_params(_params_of(t), start)
+        for t in study.get_trials(deepcopy=False, states=keep)
+    )
     # An empty study needs nothing: its trial number 0 takes the start (start_sampler).
     requeue = not held and bool(study.get_trials(deepcopy=False))
     if requeue:
