@@ -29,16 +29,21 @@ URL (``sqlite:///...``, ``postgresql://user@host/db``) so that workers on
 several machines join one study. A study runs until it holds the requested number of
 *finished* trials; rerunning the same command continues it, and trials that finished
 before an interruption are kept. Local workers (``workers``) split the remaining trials
-between them, so the count is exact; a trial that was running when its worker was
-killed stays ``RUNNING`` in the storage and does not count. Workers on other machines
-stop when the study holds enough finished trials (Optuna's ``MaxTrialsCallback``), so
-they can overshoot by at most one trial each.
+between them, so the count is exact. Interruptions are repaired before more trials run
+(:func:`recover_study`): a trial left ``RUNNING`` by a dead process of this host is
+marked ``FAIL`` and run again, and the defaults are queued again if no trial holds them.
+A worker that dies makes :func:`tune` raise (naming its exit code) instead of
+returning a study short of its budget. Workers on other machines stop when the study
+holds enough finished trials (Optuna's ``MaxTrialsCallback``), so they can overshoot by
+at most one trial each.
 """
 
 from __future__ import annotations
 
-import multiprocessing as mp
+import json
 import time
+import warnings
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -50,6 +55,7 @@ from ..task.experiment import METHODS, run_ridges
 from .layout import ResultsLayout
 from .profiles import Profile, get_profile
 from .provenance import cpu_clock
+from .workers import die_with_parent, is_alive, spawn_context, worker_count, worker_identity
 
 __all__ = [
     "RIDGE_SEARCHES",
@@ -57,7 +63,10 @@ __all__ = [
     "Dimension",
     "make_storage",
     "objective",
+    "recover_study",
+    "sampler_seed",
     "start_params",
+    "start_sampler",
     "study_name",
     "trial_params",
     "tune",
@@ -182,20 +191,47 @@ def study_name(case: Case, space: str, profile: str, ridge_search: str = "tpe") 
 
 
 def make_storage(storage: str | None, layout: ResultsLayout):
-    """An Optuna storage: the layout's journal file, or the given URL / journal file path."""
+    """An Optuna storage: the layout's journal file, or the given URL / journal file path.
+
+    A journal is read at once; a damaged one is refused, naming the file.
+    """
     import optuna
 
     if storage is None:
         path = layout.journal
     elif "://" in storage:
+        if storage.rstrip("/") == "sqlite:" or storage.endswith(":memory:"):
+            raise NwnbookError(
+                f"storage {storage!r} is in memory: it would vanish with this process and "
+                "cannot be shared by workers; use a file (sqlite:///studies.db) or a server"
+            )
         try:
-            return optuna.storages.RDBStorage(storage)
+            # Heartbeats let any worker fail, and queue again, a trial whose process died
+            # on any machine (Optuna checks them before each trial it starts).
+            warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+            return optuna.storages.RDBStorage(
+                storage,
+                heartbeat_interval=HEARTBEAT_S,
+                grace_period=4 * HEARTBEAT_S,
+                heartbeat_stale_trial_callback=optuna.storages.RetryHeartbeatStaleTrialCallback(
+                    max_retry=3
+                ),
+            )
         except Exception as exc:  # sqlalchemy errors of every kind: bad URL, no server
             raise NwnbookError(f"storage {storage!r} cannot be used: {exc}") from exc
     else:
         path = Path(storage)
     path.parent.mkdir(parents=True, exist_ok=True)
-    return optuna.storages.JournalStorage(optuna.storages.journal.JournalFileBackend(str(path)))
+    try:
+        backend = optuna.storages.journal.JournalFileBackend(str(path))
+        store = optuna.storages.JournalStorage(backend)
+        store.get_all_studies()  # reads the whole journal now, so damage is found here
+    except (json.JSONDecodeError, UnicodeDecodeError, KeyError) as exc:
+        raise NwnbookError(
+            f"{path}: the Optuna journal is damaged ({exc}); move it aside to start the "
+            "studies again (its finished trials cannot be read)"
+        ) from None
+    return store
 
 
 def objective(
@@ -253,6 +289,9 @@ def objective(
     return value, info(k)
 
 
+HEARTBEAT_S = 30
+"""Heartbeat interval (s) of trials in database storages; a trial silent for four
+intervals is failed and queued again (at most three times)."""
 PRUNE_STARTUP = 8
 """Trials that finish unpruned before the median pruner starts (per study)."""
 FINISHED = ("COMPLETE", "PRUNED")
@@ -305,10 +344,47 @@ class _StudyWork:
     name: str
     space: str
     sampler_seed: int
+    start: dict
     progress: bool
     prune: bool
     results: str
     ridge_search: str
+
+
+def start_sampler(start: dict, seed: int):
+    """TPE (seeded, constant liar for concurrent workers) whose trial number 0 takes the
+    ``start`` parameters.
+
+    Trial numbers are handed out by the storage, so however many processes start on an
+    empty study at once, exactly one of them evaluates the defaults first; queueing them
+    instead would let every process queue its own copy.
+    """
+    import optuna
+
+    tpe = optuna.samplers.TPESampler(seed=seed, constant_liar=True)
+
+    class StartThenTPE(optuna.samplers.BaseSampler):
+        def infer_relative_search_space(self, study, trial):
+            return {} if trial.number == 0 else tpe.infer_relative_search_space(study, trial)
+
+        def sample_relative(self, study, trial, search_space):
+            return tpe.sample_relative(study, trial, search_space)
+
+        def sample_independent(self, study, trial, param_name, param_distribution):
+            if trial.number == 0 and param_name in start:
+                return start[param_name]
+            return tpe.sample_independent(study, trial, param_name, param_distribution)
+
+        def before_trial(self, study, trial):
+            tpe.before_trial(study, trial)
+
+        def after_trial(self, study, trial, state, values):
+            tpe.after_trial(study, trial, state, values)
+
+        def reseed_rng(self):
+            tpe.reseed_rng()
+
+    return StartThenTPE()
 
 
 def _optimise(work: _StudyWork) -> None:
@@ -326,11 +402,12 @@ def _optimise(work: _StudyWork) -> None:
     study = optuna.load_study(
         study_name=work.name,
         storage=make_storage(work.storage, ResultsLayout(work.results, profile.name)),
-        sampler=optuna.samplers.TPESampler(seed=work.sampler_seed),
+        sampler=start_sampler(work.start, work.sampler_seed),
         pruner=pruner,
     )
 
     def run(trial) -> float:
+        trial.set_user_attr("worker", worker_identity())
         params = {d.name: d.suggest(trial) for d in dims}
         t0 = time.perf_counter()
         try:
@@ -344,6 +421,71 @@ def _optimise(work: _StudyWork) -> None:
     stop = optuna.study.MaxTrialsCallback(work.trials, states=_states())
     with threadpool_limits(1):
         study.optimize(run, n_trials=work.quota, callbacks=[stop], show_progress_bar=work.progress)
+
+
+def sampler_seed(seed: int, done: int, worker: int) -> int:
+    """The TPE seed of local worker ``worker`` of a process that found ``done`` finished
+    trials: ``seed`` mixed (``numpy.random.SeedSequence``) with ``done``, ``worker``, this
+    host and this process id."""
+    ident = worker_identity()
+    host = zlib.crc32(ident["host"].encode())
+    mixed = np.random.SeedSequence([seed, done, worker, host, ident["pid"]])
+    return int(mixed.generate_state(1)[0])
+
+
+def _optimise_in_child(work: _StudyWork) -> None:
+    """A spawned worker: dies with the ``tune`` that started it, then optimises."""
+    die_with_parent()
+    _optimise(work)
+
+
+def _params_of(trial) -> dict:
+    """The parameters a trial has or was enqueued with."""
+    return dict(trial.params) or dict(trial.system_attrs.get("fixed_params", {}))
+
+
+def _same_params(a: dict, b: dict) -> bool:
+    return a.keys() == b.keys() and all(
+        a[k] == b[k] or (isinstance(a[k], float) and abs(a[k] - b[k]) <= 1e-12 * abs(b[k]))
+        for k in a
+    )
+
+
+def recover_study(study, start: dict) -> dict:
+    """Make an interrupted study whole before more trials run.
+
+    A trial left ``RUNNING`` by a process of this host that no longer exists (killed,
+    or its machine restarted) is marked ``FAIL`` and its parameters are queued again.
+    Then, if the study has trials but none finished, queued or running holds the start
+    parameters (:func:`start_params`), they are queued, so that a study always evaluates
+    the defaults, however its first trial ended (a new study's trial 0 takes them from
+    :func:`start_sampler`). Trials of other hosts are left alone.
+
+    Returns
+    -------
+    dict
+        ``{"failed": [trial numbers], "requeued_start": bool}``.
+    """
+    from optuna.trial import TrialState
+
+    failed = []
+    for t in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
+        if is_alive(t.user_attrs.get("worker")) is False:
+            study.tell(t.number, state=TrialState.FAIL)
+            study.enqueue_trial(t.params, user_attrs={"retry_of": t.number})
+            failed.append(t.number)
+    keep = (TrialState.COMPLETE, TrialState.PRUNED, TrialState.WAITING, TrialState.RUNNING)
+    # Trial 0 takes the start parameters (start_sampler), even before it has suggested
+    # them, so it holds them unless it failed.
+    held = any(
+        t.number == 0 or _same_params(_params_of(t), start)
+        for t in study.get_trials(deepcopy=False, states=keep)
+    )
+    # An empty study needs nothing: its trial number 0 takes the start (start_sampler).
+    requeue = not held and bool(study.get_trials(deepcopy=False))
+    if requeue:
+        study.enqueue_trial(start)
+    return {"failed": failed, "requeued_start": requeue}
 
 
 def tune(
@@ -378,7 +520,9 @@ def tune(
     space : str, optional
         Search space; default the profile's.
     workers : int
-        Local processes on the same study (one BLAS thread each).
+        Local processes on the same study (one BLAS thread each), at most the remaining
+        trials and the CPUs (:func:`~nwnbook.pipeline.workers.worker_count`); they die
+        with this process.
     results : path
         Results root holding the default journal (``<results>/<profile>/optuna.journal``).
     progress : bool
@@ -389,8 +533,10 @@ def tune(
     ridge_search : {"tpe", "grid"}, optional
         How the ridge is searched (:data:`RIDGE_SEARCHES`); default the profile's.
     seed : int
-        Sampler seed; worker ``k`` of a run that finds ``done`` finished trials uses
-        ``seed + done + 1000 k``.
+        Sampler seed, mixed with the finished trials found, the worker's index and its
+        process identity (:func:`sampler_seed`), so that processes working on one study
+        at the same time (several machines running the same command) never replay each
+        other's proposals; TPE's proposals are therefore not reproducible run to run.
 
     Returns
     -------
@@ -407,7 +553,6 @@ def tune(
     ridge_search = _check_ridge_search(ridge_search or prof.ridge_search)
     _space(space, case.method)  # validate before any storage is touched
     trials = check_int("trials", prof.trials if trials is None else trials, low=1)
-    workers = check_int("workers", workers, low=1)
     name = name or study_name(case, space, prof.name, ridge_search)
     if storage is None:  # workers get the concrete journal path, whatever their cwd
         storage = str(layout.journal)
@@ -415,10 +560,11 @@ def tune(
     study = optuna.create_study(
         study_name=name, storage=store, direction="maximize", load_if_exists=True
     )
-    if not study.get_trials(deepcopy=False):
-        study.enqueue_trial(start_params(case, prof, space, ridge_search))
+    start = start_params(case, prof, space, ridge_search)
+    recovered = recover_study(study, start)
     done = len(study.get_trials(deepcopy=False, states=_states()))
     remaining = max(0, trials - done)
+    workers = worker_count(workers, max(remaining, 1))
     # Each local worker gets its share of the remaining trials, so the study ends with
     # exactly `trials` finished trials; a worker that dies leaves its share to a rerun.
     # The sampler seed is offset by the trials already done, so that a resumed study
@@ -433,7 +579,8 @@ def tune(
             storage=storage,
             name=name,
             space=space,
-            sampler_seed=seed + done + 1000 * k,
+            sampler_seed=sampler_seed(seed, done, k),
+            start=start,
             progress=progress and k == 0,
             prune=prune,
             results=str(results),
@@ -442,17 +589,32 @@ def tune(
         for k, q in enumerate(quotas)
         if q > 0
     ]
+    exits: list[int] = []
     if len(shares) == 1:
         _optimise(shares[0])
     elif shares:
-        ctx = mp.get_context("spawn")
-        procs = [ctx.Process(target=_optimise, args=(w,)) for w in shares]
-        for p in procs:
-            p.start()
-        for p in procs:
-            p.join()
+        ctx = spawn_context()
+        procs = [ctx.Process(target=_optimise_in_child, args=(w,)) for w in shares]
+        try:
+            for p in procs:
+                p.start()
+            for p in procs:
+                p.join()
+        finally:
+            for p in procs:
+                if p.is_alive():
+                    p.kill()
+                    p.join()
+        exits = [p.exitcode for p in procs]
     study = optuna.load_study(study_name=name, storage=store)
     finished = study.get_trials(deepcopy=False, states=_states())
+    if len(finished) < trials:
+        dead = [f"worker {k} exited with code {code}" for k, code in enumerate(exits) if code]
+        raise NwnbookError(
+            f"study {name} holds {len(finished)} of {trials} finished trials"
+            + (f" ({'; '.join(dead)})" if dead else "")
+            + ": rerun the same command to continue (finished trials are kept)"
+        )
     complete = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
     best = study.best_trial if complete else None
     return {
@@ -466,6 +628,7 @@ def tune(
         "best_value": best.value if best else None,
         "best_params": best.params if best else None,
         "trials_run_now": remaining,
+        "recovered": recovered,
         "wall_s": time.perf_counter() - wall0,
         "cpu_s": cpu_clock() - cpu0,
         "trial_wall_s_total": float(sum(t.user_attrs.get("wall_s", 0.0) for t in finished)),
