@@ -42,26 +42,30 @@ def _positive_float(text: str) -> float:
     return value
 
 
+def _checked(check, what: str):
+    """An argparse type running a :mod:`nwnbook.files` check before any work starts."""
+
+    def parse(text: str) -> Path:
+        try:
+            return check(Path(text), what)
+        except NwnbookError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+
+    return parse
+
+
 def _out_file(text: str) -> Path:
     """An ``--out`` path, checked for writability before any work starts."""
     from .files import check_writable
 
-    try:
-        return check_writable(Path(text), "--out")
-    except NwnbookError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
+    return _checked(check_writable, "--out")(text)
 
 
 def _results_dir(text: str) -> Path:
     """A ``--results`` root: created if missing, and checked for writability."""
-    path = Path(text)
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise argparse.ArgumentTypeError(f"cannot create {path}: {exc.strerror}") from None
-    if not os.access(path, os.W_OK):
-        raise argparse.ArgumentTypeError(f"{path} cannot be written (no write permission)")
-    return path
+    from .files import writable_dir
+
+    return _checked(writable_dir, "--results")(text)
 
 
 def _network_args(p: argparse.ArgumentParser) -> None:

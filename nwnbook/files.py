@@ -22,7 +22,7 @@ import numpy as np
 
 from .errors import NwnbookError
 
-__all__ = ["check_writable", "npz_path", "open_npz"]
+__all__ = ["check_writable", "npz_path", "open_npz", "writable_dir"]
 
 _DAMAGE = (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error)
 """What NumPy raises on a truncated, corrupt or incomplete ``.npz``."""
@@ -48,6 +48,19 @@ def check_writable(path: str | Path, what: str = "output") -> Path:
     if path.is_dir():
         raise NwnbookError(f"{what} {path} is a directory, not a file")
     if (path.exists() and not os.access(path, os.W_OK)) or not os.access(parent, os.W_OK):
+        raise NwnbookError(f"{what} {path} cannot be written (no write permission)")
+    return path
+
+
+def writable_dir(path: str | Path, what: str = "directory") -> Path:
+    """``path`` as a directory files can be written in (created if missing), else
+    :class:`NwnbookError` naming it."""
+    path = Path(path)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise NwnbookError(f"{what}: cannot create {path}: {exc.strerror}") from None
+    if not os.access(path, os.W_OK):
         raise NwnbookError(f"{what} {path} cannot be written (no write permission)")
     return path
 

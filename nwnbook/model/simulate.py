@@ -23,7 +23,7 @@ counts (``SolverOptions.refactor_cost``): most steps cost a few sparse mat-vecs 
 triangular solves. ``g`` is re-evaluated only for junctions whose state changed.
 
 Measured cost model at 500 nodes with switching activity (``chol32``; kernels timed
-alone): ~50 us for the residual and first preconditioner application, ~35 us for the
+alone): ~50 us for the residual and first preconditioner application, ~80 us for the
 branch-free junction update, ~50 us per CG iteration (3.5-3.9 per step) and ~1.5 ms
 per refresh (every ~11-13 steps); ``studies/results/2026-12-16-solver-experiments.md``.
 

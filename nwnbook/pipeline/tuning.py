@@ -208,15 +208,15 @@ def make_storage(storage: str | None, layout: ResultsLayout):
         try:
             # Heartbeats let any worker fail, and queue again, a trial whose process died
             # on any machine (Optuna checks them before each trial it starts).
-            warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
-            return optuna.storages.RDBStorage(
-                storage,
-                heartbeat_interval=HEARTBEAT_S,
-                grace_period=4 * HEARTBEAT_S,
-                heartbeat_stale_trial_callback=optuna.storages.RetryHeartbeatStaleTrialCallback(
-                    max_retry=3
-                ),
-            )
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+                retry = optuna.storages.RetryHeartbeatStaleTrialCallback(max_retry=3)
+                return optuna.storages.RDBStorage(
+                    storage,
+                    heartbeat_interval=HEARTBEAT_S,
+                    grace_period=4 * HEARTBEAT_S,
+                    heartbeat_stale_trial_callback=retry,
+                )
         except Exception as exc:  # sqlalchemy errors of every kind: bad URL, no server
             raise NwnbookError(f"storage {storage!r} cannot be used: {exc}") from exc
     else:
@@ -553,6 +553,7 @@ def tune(
     ridge_search = _check_ridge_search(ridge_search or prof.ridge_search)
     _space(space, case.method)  # validate before any storage is touched
     trials = check_int("trials", prof.trials if trials is None else trials, low=1)
+    check_int("workers", workers, low=1)
     name = name or study_name(case, space, prof.name, ridge_search)
     if storage is None:  # workers get the concrete journal path, whatever their cwd
         storage = str(layout.journal)
