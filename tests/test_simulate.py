@@ -202,7 +202,7 @@ def test_a_drive_that_switches_many_junctions_at_once_refreshes_before_the_solve
         drive
     )
     assert default.refactors > 10
-    assert default.iterations.mean() < 4  # the preconditioner is never far behind
+    assert default.iterations.mean() < 6  # never far behind a fresh factor (2 iterations)
     assert rent_only.iterations.mean() > 10 * default.iterations.mean()
 
 

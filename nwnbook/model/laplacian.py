@@ -60,7 +60,11 @@ def wiring(edges: np.ndarray, n_nodes: int, inputs: np.ndarray, ground: np.ndarr
 
 
 def reduced_laplacian(
-    g: np.ndarray, edges: np.ndarray, n_nodes: int, free: np.ndarray
+    g: np.ndarray,
+    edges: np.ndarray,
+    n_nodes: int,
+    free: np.ndarray,
+    dtype: type = np.float64,
 ) -> np.ndarray:
     """Dense ``L_ff`` (n_f, n_f), the weighted Laplacian restricted to the free nodes ``free``.
 
@@ -71,25 +75,30 @@ def reduced_laplacian(
     edges : numpy.ndarray, shape (E, 2)
     n_nodes : int
     free : numpy.ndarray, shape (n_f,)
+    dtype : numpy.float64 or numpy.float32
+        Precision of the result; each entry is summed in float64 and rounded once.
     """
     pos = -np.ones(n_nodes, dtype=np.int64)
     pos[free] = np.arange(free.size)
-    return _assemble_reduced(g, edges[:, 0], edges[:, 1], pos, free.size)
+    out = np.zeros((free.size, free.size), dtype=dtype)
+    _assemble_reduced(g, edges[:, 0], edges[:, 1], pos, out)
+    return out
 
 
 @numba.njit(cache=True)
-def _assemble_reduced(g, ea, eb, pos, n_free):  # pragma: no cover - compiled
-    out = np.zeros((n_free, n_free))
+def _assemble_reduced(g, ea, eb, pos, out):  # pragma: no cover - compiled
+    diag = np.zeros(out.shape[0])
     for k in range(g.size):
         i, j = pos[ea[k]], pos[eb[k]]
         if i >= 0:
-            out[i, i] += g[k]
+            diag[i] += g[k]
         if j >= 0:
-            out[j, j] += g[k]
+            diag[j] += g[k]
         if i >= 0 and j >= 0:
             out[i, j] -= g[k]
             out[j, i] -= g[k]
-    return out
+    for i in range(diag.size):
+        out[i, i] = diag[i]
 
 
 def kcl_residual(

@@ -7,7 +7,7 @@ Laplacian ``A0 = L_ff(g0)`` at a recent set of conductances ``g0`` and refreshed
 time loop when it pays (:class:`nwnbook.model.simulate.SolverOptions`):
 
 ``chol``
-    Cholesky factor ``A0 = U^T U`` (LAPACK ``potrf``); applied by two BLAS ``trsv``.
+    Cholesky factor ``A0 = L L^T`` (LAPACK ``potrf``, lower); applied by two BLAS ``trsv``.
 ``chol32``
     The same factor computed and applied in float32 (``spotrf``, ``strsv``): half the
     memory traffic; CG and its error estimate stay in float64.
@@ -98,12 +98,12 @@ _dgetrs = types.ExternalFunction("nwnbook_dgetrs", types.void(*[_VP] * 9))
 
 
 class CholState(NamedTuple):
-    """``chol``: the Cholesky factor ``U`` of ``A0 = U^T U`` (float64)."""
+    """``chol``: the Cholesky factor ``L`` of ``A0 = L L^T`` (float64)."""
 
     factor: np.ndarray
-    """(n_f, n_f) C-contiguous view whose memory is ``U`` in Fortran order (as trsv reads)."""
+    """(n_f, n_f) C-contiguous view whose memory is ``L`` in Fortran order (as trsv reads)."""
     blas_args: np.ndarray
-    """int32 scalars for BLAS: n, 1, 'U', 'T', 'N'."""
+    """int32 scalars for BLAS: n, 1, 'L', 'T', 'N'."""
     kind = "chol"
 
 
@@ -228,20 +228,22 @@ def build(
         raise NwnbookError(f"preconditioner must be one of {', '.join(KINDS)}; got {kind!r}")
     if kind == "jacobi":
         return JacobiState(n_free=int(n_f))
-    lff = reduced_laplacian(g, edges, n_nodes, free)
     if kind in ("chol", "chol32"):
+        precision = np.float64 if kind == "chol" else np.float32
         potrf = scipy.linalg.lapack.dpotrf if kind == "chol" else scipy.linalg.lapack.spotrf
-        # L_ff is symmetric, so the transpose of its C-ordered copy is the F-ordered
-        # matrix LAPACK reads, with no transposing copy.
-        a = (lff if kind == "chol" else lff.astype(np.float32)).T
-        c, info = potrf(a, lower=False, overwrite_a=True)
+        # L_ff is symmetric, so the transpose of its C-ordered matrix is the F-ordered
+        # matrix LAPACK reads, with no copy. The lower factor: OpenBLAS's lower potrf is
+        # ~25 % faster than its upper one at 474 free nodes (0.82 vs 1.06-1.26 ms, float32).
+        a = reduced_laplacian(g, edges, n_nodes, free, dtype=precision).T
+        c, info = potrf(a, lower=True, overwrite_a=True, clean=False)
         if info != 0:
             raise np.linalg.LinAlgError(f"L_ff is not positive definite (potrf info {info})")
-        # c.T is C-contiguous and its memory is U in Fortran order, as trsv reads it.
-        args = np.array([n_f, 1, ord("U"), ord("T"), ord("N")], dtype=np.int32)
+        # c.T is C-contiguous and its memory is L in Fortran order, as trsv reads it.
+        args = np.array([n_f, 1, ord("L"), ord("T"), ord("N")], dtype=np.int32)
         if kind == "chol":
             return CholState(c.T, args)
         return Chol32State(c.T, args, np.zeros(n_f, dtype=np.float32))
+    lff = reduced_laplacian(g, edges, n_nodes, free)
     inv = _inverse(lff)
     if kind == "dense":
         return DenseState(inv)
@@ -286,8 +288,8 @@ def _apply_dense32(state, diag, r, z):  # pragma: no cover - compiled
 
 @numba.njit(cache=True, inline="always")
 def _factor_solve(u, arg, x):  # pragma: no cover - compiled
-    """x <- (U^T U)^-1 x by two BLAS triangular solves (single or double by ``u``)."""
-    n, inc, up, tr, no = (
+    """x <- (L L^T)^-1 x by two BLAS triangular solves (single or double by ``u``)."""
+    n, inc, lo, tr, no = (
         arg[0:].ctypes,
         arg[1:].ctypes,
         arg[2:].ctypes,
@@ -295,11 +297,11 @@ def _factor_solve(u, arg, x):  # pragma: no cover - compiled
         arg[4:].ctypes,
     )
     if u.itemsize == 4:
-        _strsv(up, tr, no, n, u.ctypes, n, x.ctypes, inc)  # U^T w = x
-        _strsv(up, no, no, n, u.ctypes, n, x.ctypes, inc)  # U x = w
+        _strsv(lo, no, no, n, u.ctypes, n, x.ctypes, inc)  # L w = x
+        _strsv(lo, tr, no, n, u.ctypes, n, x.ctypes, inc)  # L^T x = w
     else:
-        _dtrsv(up, tr, no, n, u.ctypes, n, x.ctypes, inc)
-        _dtrsv(up, no, no, n, u.ctypes, n, x.ctypes, inc)
+        _dtrsv(lo, no, no, n, u.ctypes, n, x.ctypes, inc)
+        _dtrsv(lo, tr, no, n, u.ctypes, n, x.ctypes, inc)
 
 
 @numba.njit(cache=True)

@@ -23,9 +23,11 @@ counts (``SolverOptions.refactor_cost``): most steps cost a few sparse mat-vecs 
 triangular solves. ``g`` is re-evaluated only for junctions whose state changed.
 
 Measured cost model at 500 nodes with switching activity (``chol32``; kernels timed
-alone): ~50 us for the residual and first preconditioner application, ~80 us for the
-branch-free junction update, ~50 us per CG iteration (3.5-3.9 per step) and ~1.5 ms
-per refresh (every ~11-13 steps); ``studies/results/2026-12-16-solver-experiments.md``.
+alone): ~35 us for the residual and first preconditioner application, 45-65 us for
+the junction update (most of it the conductance of the ~3,000-5,000 junctions whose
+state moved), ~40 us per CG iteration (3-3.5 per step at ``vtol`` = 1e-10) and
+~0.85 ms per refresh (every ~20-30 steps of the Mackey-Glass drives);
+``studies/results/2026-12-16-solver-experiments.md``.
 
 Examples
 --------
@@ -72,17 +74,24 @@ __all__ = [
 
 _FACTOR_MAX_FREE = 750
 # A junction whose conductance changed by more than this fraction in one step counts as
-# moved. Every moved junction is a rank-one change of L_ff, which can cost the stale
-# preconditioner up to one more PCG iteration per solve until the next refresh, so the
-# loop also refreshes once the moved junctions since the last refresh reach the refresh
-# cost (a predictive rule beside the rent-or-buy one, for drives that switch many
-# junctions at once).
+# moved: a rank-one change of L_ff that the stale preconditioner does not know. A step
+# that moves at least _MOVED_BURST x the refresh cost of junctions (a switching front,
+# as under a drive that is the same on every electrode) refreshes before the next solve
+# (a predictive rule beside the rent-or-buy one, which would pay one slow step first).
+# Moved junctions are not summed across steps: under the Mackey-Glass drive a few move
+# in most steps and cost little, and summing them refreshed 2-3 times as often as the
+# iterations pay for (non-VN runs 1.4-1.8x slower; measured in
+# studies/results/2026-12-16-solver-experiments.md).
 _MOVED_REL = 0.5
-# Refresh cost of each preconditioner in PCG iterations per free node, measured at 474
-# free nodes: Cholesky 1.3-1.9 ms vs ~57 us an iteration; inverse 4.6-5.7 ms vs ~45 us.
+_MOVED_BURST = 4.0
+# Refresh cost of each preconditioner in PCG iterations per free node, from interleaved
+# timings at 474 free nodes: a float32 Cholesky refresh (assembly + lower spotrf + the
+# return to Python) takes ~0.85 ms against ~45 us an iteration, and 20-30 iterations
+# are equally fast on the bench drives while 30 is 3-11 % faster under the Mackey-Glass
+# drives; float64 Cholesky 1.25-1.4 ms; inverse 4.6-5.7 ms.
 _REFRESH_FACTOR = {
     "chol": 1 / 16,
-    "chol32": 1 / 24,
+    "chol32": 1 / 16,
     "lowrank": 1 / 4,
     "dense": 1 / 4,
     "dense32": 1 / 4,
@@ -102,16 +111,15 @@ class SolverOptions:
     vtol : float
         Stop when the estimated voltage error is at most ``vtol`` times the largest
         electrode voltage magnitude of this or the previous step, and at least
-        ``vtol`` x 1 uV (default 1e-12).
+        ``vtol`` x 1 uV (default 1e-10: the bench finds node voltages within ~1e-10 of the dense solve).
     refactor_cost : float or None
         Cost of refreshing the preconditioner, in PCG iterations. The loop refreshes it
         once the iterations beyond two per solve, summed since the last refresh, reach
         this cost (a rent-or-buy rule that depends only on iteration counts, so a run is
-        deterministic), or once the junctions whose conductance moved by more than 50 %
-        in a step, counted since the last refresh, reach it (each is a rank-one change
-        that can cost one more iteration per solve; drives that switch many junctions
-        at once need this). ``None`` (default): ``n_free`` times a per-kind factor
-        measured at 474 free nodes (``_REFRESH_FACTOR``).
+        deterministic), or right after a step that moved at least four times this many
+        junctions' conductance by more than 50 % (a switching front: drives that switch
+        many junctions at once need this). ``None`` (default): ``n_free`` times a
+        per-kind factor measured at 474 free nodes (``_REFRESH_FACTOR``).
     lowrank_max, lowrank_tol : int, float
         ``lowrank`` only: capacity of the Woodbury correction (junctions) and the
         relative conductance change that enters a junction into it.
@@ -121,7 +129,7 @@ class SolverOptions:
     """
 
     preconditioner: str = "auto"
-    vtol: float = 1e-12
+    vtol: float = 1e-10
     refactor_cost: float | None = None
     max_iter: int = 2000
     lowrank_max: int = 64
@@ -317,8 +325,8 @@ class SimulatorState:
         Junction states (V s) and conductances (S).
     v, v_probe : numpy.ndarray, shape (N,)
         Node voltages (V) of the last solve (the warm start) and of the probe.
-    excess : numpy.ndarray, shape (2,)
-        The refresh counters.
+    excess : numpy.ndarray, shape (1,)
+        The refresh counter (PCG iterations beyond two per solve since the last refresh).
     preconditioner : NamedTuple or None
         The preconditioner state (:mod:`nwnbook.model.preconditioners`).
     refactors, steps_done : int
@@ -385,8 +393,9 @@ class Simulator:
         self.v_probe = np.zeros(network.n_nodes)
         self._work = np.zeros((6, self.free.size))
         self._changed = np.zeros(e, dtype=np.int64)
+        self._step = np.zeros(e)
         self._refresh_cost = self.solver.refresh_cost(self.free.size)
-        self._excess = np.zeros(2)
+        self._excess = np.zeros(1)
         self._pc: NamedTuple | None = None
         self.refactors = 0
         self.steps_done = 0
@@ -548,7 +557,14 @@ class Simulator:
         if self._pc is None:
             self._refresh_preconditioner()
         state = LoopState(
-            self.v, self.v_probe, self.lam, self.g, self._excess, self._work, self._changed
+            self.v,
+            self.v_probe,
+            self.lam,
+            self.g,
+            self._excess,
+            self._work,
+            self._changed,
+            self._step,
         )
         settings = LoopSettings(
             dt=self.dt,
@@ -596,11 +612,13 @@ class LoopState(NamedTuple):
     g: np.ndarray
     """(E,) junction conductances (S)."""
     excess: np.ndarray
-    """(2,) since the last refresh: PCG iterations beyond two per solve; junctions moved."""
+    """(1,) PCG iterations beyond two per solve since the last refresh."""
     work: np.ndarray
     """(6, n_f) PCG scratch."""
     changed: np.ndarray
     """(E,) int64 scratch: the junctions whose state changed in the step."""
+    step: np.ndarray
+    """(E,) float64 scratch: junction voltages (V), then state changes (V s) of the step."""
 
 
 class LoopSettings(NamedTuple):
@@ -724,12 +742,12 @@ def _run_steps(drive, substeps, s0, row0, par, w, st, opt, pc, rec):  # pragma: 
     preconditioner state and ``rec`` the :class:`RecordArrays` (rows from ``row0``).
     Stops early with status 1 when the preconditioner asks for a refresh before a step
     (:func:`nwnbook.model.preconditioners.prepare`) or once the iterations beyond two per
-    step, summed in ``excess[0]`` since the last refresh, or the junctions moved by more
-    than ``_MOVED_REL``, summed in ``excess[1]``, reach ``refresh_cost``; and
+    step, summed in ``excess[0]`` since the last refresh, reach ``refresh_cost``, or once
+    a step moves ``_MOVED_BURST * refresh_cost`` junctions by more than ``_MOVED_REL``; and
     with status 2, before touching the state, when a solve hits ``max_iter``.
     """
     v, v_probe, lam, g, excess, work = st.v, st.v_probe, st.lam, st.g, st.excess, st.work
-    changed = st.changed
+    changed, step = st.changed, st.step
     ea, eb, inputs, ground = w.ea, w.eb, w.inputs, w.ground
     total = drive.shape[0] * substeps
     n_in = inputs.size
@@ -772,15 +790,19 @@ def _run_steps(drive, substeps, s0, row0, par, w, st, opt, pc, rec):  # pragma: 
             rec.node_voltages[row, k] = v[rec.nodes[k]]
         if rec.conductance.shape[0] > 0:
             rec.conductance[row, :] = g
-        # Two passes: every state (no branch on whether it changed), then the
-        # conductance of the junctions whose state changed.
+        # Branch-free passes over the junctions: voltages (a gather); every state (a
+        # loop the compiler vectorises); the list of changed states (x - y == 0 exactly
+        # when x == y for finite IEEE numbers); then only their conductances.
+        for k in range(g.size):
+            step[k] = v[ea[k]] - v[eb[k]]
+        for k in range(g.size):
+            new = step_scalar(lam[k], step[k], opt.dt, par)
+            step[k] = new - lam[k]
+            lam[k] = new
         n_changed = 0
         for k in range(g.size):
-            old = lam[k]
-            new = step_scalar(old, v[ea[k]] - v[eb[k]], opt.dt, par)
-            lam[k] = new
             changed[n_changed] = k
-            n_changed += new != old
+            n_changed += step[k] != 0.0
         moved = 0
         for c in range(n_changed):
             k = changed[c]
@@ -792,8 +814,7 @@ def _run_steps(drive, substeps, s0, row0, par, w, st, opt, pc, rec):  # pragma: 
         if opt.refreshable:
             if its > 2:
                 excess[0] += its - 2
-            excess[1] += moved
-            if excess[0] >= opt.refresh_cost or excess[1] >= opt.refresh_cost:
+            if excess[0] >= opt.refresh_cost or moved >= _MOVED_BURST * opt.refresh_cost:
                 return s + 1, _REFRESH
     return total, _DONE
 
