@@ -129,3 +129,11 @@ def test_lowrank_correction_inverts_the_changed_matrix_exactly(small_network):
     preconditioners.apply(pc, np.ones(free.size), r, z)
     exact = np.linalg.solve(reduced_laplacian(g, net.edges, net.n_nodes, free), r)
     np.testing.assert_allclose(z, exact, rtol=1e-8, atol=1e-8 * np.abs(exact).max())
+
+
+def test_float32_reduced_laplacian_is_the_float64_one_rounded_once(small_network):
+    inputs, ground, g, _, free = _setup(small_network)
+    exact = reduced_laplacian(g, small_network.edges, small_network.n_nodes, free)
+    single = reduced_laplacian(g, small_network.edges, small_network.n_nodes, free, np.float32)
+    assert single.dtype == np.float32
+    np.testing.assert_array_equal(single, exact.astype(np.float32))
