@@ -10,11 +10,16 @@ way:
 - :mod:`nwnbook.report`: the book's figure style and figure functions;
 
 and :mod:`nwnbook.cli`, which parses the command line and calls them. Importing
-``nwnbook`` loads the model and the task, not Optuna or matplotlib.
+``nwnbook`` loads the model and the task, not Optuna or matplotlib, and first points
+numba's cache at a folder keyed by the package's source (:mod:`nwnbook.compiled`).
 """
 
-from .errors import NwnbookError
-from .model import (
+from .compiled import configure_cache
+
+configure_cache()
+
+from .errors import NwnbookError  # noqa: E402 (after the cache is configured)
+from .model import (  # noqa: E402
     JunctionParams,
     NanowireNetwork,
     Record,
@@ -29,7 +34,7 @@ from .model import (
     simulate,
     update_state,
 )
-from .task import ExperimentConfig, ExperimentResult, MackeyGlass, run_experiment
+from .task import ExperimentConfig, ExperimentResult, MackeyGlass, run_experiment  # noqa: E402
 
 __version__ = "0.1.0"
 

@@ -132,7 +132,7 @@ def test_lowrank_correction_inverts_the_changed_matrix_exactly(small_network):
 
 
 def test_float32_reduced_laplacian_is_the_float64_one_rounded_once(small_network):
-    inputs, ground, g, _, free = _setup(small_network)
+    *_, g, _, free = _setup(small_network)
     exact = reduced_laplacian(g, small_network.edges, small_network.n_nodes, free)
     single = reduced_laplacian(g, small_network.edges, small_network.n_nodes, free, np.float32)
     assert single.dtype == np.float32

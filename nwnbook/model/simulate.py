@@ -111,7 +111,8 @@ class SolverOptions:
     vtol : float
         Stop when the estimated voltage error is at most ``vtol`` times the largest
         electrode voltage magnitude of this or the previous step, and at least
-        ``vtol`` x 1 uV (default 1e-10: the bench finds node voltages within ~1e-10 of the dense solve).
+        ``vtol`` x 1 uV (default 1e-10: the bench finds node voltages within ~1e-10,
+        relative, of the dense solve).
     refactor_cost : float or None
         Cost of refreshing the preconditioner, in PCG iterations. The loop refreshes it
         once the iterations beyond two per solve, summed since the last refresh, reach
