@@ -7,8 +7,9 @@ became lower-triangular in ``preconditioners.py``, a stale ``pcg.py`` kernel app
 two triangular solves in the old order and needed ~36 PCG iterations a step instead of
 ~4, still converging to the right voltages, only slowly.) So, unless
 ``NUMBA_CACHE_DIR`` is already set, importing :mod:`nwnbook` points numba's cache at
-``<user cache>/nwnbook/numba/<digest>``, where the digest covers every ``.py`` file of
-the package: any change to the source compiles everything afresh, once.
+``$XDG_CACHE_HOME/nwnbook/numba/<digest>`` (default ``~/.cache``), where the digest
+covers every ``.py`` file of the package: any change to the source compiles everything
+afresh, once. Each version's folder (a few MB) stays until deleted.
 
 Examples
 --------
@@ -19,6 +20,7 @@ Examples
 
 from __future__ import annotations
 
+import getpass
 import hashlib
 import os
 import sys
@@ -28,6 +30,8 @@ from pathlib import Path
 __all__ = ["cache_root", "configure_cache", "source_digest"]
 
 _PACKAGE = Path(__file__).resolve().parent
+_OURS = "NWNBOOK_NUMBA_CACHE_DIR"
+"""The cache folder nwnbook chose (to tell it from one the user set)."""
 
 
 def source_digest(package: Path = _PACKAGE) -> str:
@@ -42,26 +46,44 @@ def source_digest(package: Path = _PACKAGE) -> str:
     return h.hexdigest()[:16]
 
 
-def cache_root() -> Path:
-    """``$XDG_CACHE_HOME/nwnbook/numba`` (default ``~/.cache``), or a folder in the
-    system's temporary directory when that cannot be created."""
-    base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
-    root = base / "nwnbook" / "numba"
+def cache_root() -> Path | None:
+    """``$XDG_CACHE_HOME/nwnbook/numba`` (default ``~/.cache``), else a folder in the
+    system's temporary directory, else ``None`` when neither can be created."""
+    roots = []
     try:
-        root.mkdir(parents=True, exist_ok=True)
-    except OSError:
-        root = Path(tempfile.gettempdir()) / f"nwnbook-numba-{os.getuid()}"
-        root.mkdir(parents=True, exist_ok=True)
-    return root
+        base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+        roots.append(base / "nwnbook" / "numba")
+    except RuntimeError:  # no home directory
+        pass
+    try:
+        user = getpass.getuser()
+    except (KeyError, OSError):
+        user = "user"
+    roots.append(Path(tempfile.gettempdir()) / f"nwnbook-{user}" / "numba")
+    for root in roots:
+        try:
+            root.mkdir(parents=True, exist_ok=True)
+        except OSError:
+            continue
+        return root
+    return None
 
 
 def configure_cache() -> Path | None:
-    """Point numba's cache at ``cache_root() / source_digest()``; ``None`` (and nothing
-    changed) when ``NUMBA_CACHE_DIR`` is set by the user."""
-    if os.environ.get("NUMBA_CACHE_DIR"):
+    """Point numba's cache at ``cache_root() / source_digest()``.
+
+    Returns the folder, or ``None`` with nothing changed when ``NUMBA_CACHE_DIR`` was set
+    by the user (a value that nwnbook itself set, inherited by a child process, is
+    recomputed: the source may have changed since) or no cache folder can be created.
+    """
+    current = os.environ.get("NUMBA_CACHE_DIR")
+    if current and current != os.environ.get(_OURS):
         return None
-    path = cache_root() / source_digest()
-    os.environ["NUMBA_CACHE_DIR"] = str(path)
-    if "numba" in sys.modules:  # numba read its configuration at import: read it again
-        sys.modules["numba"].config.reload_config()
+    root = cache_root()
+    if root is None:
+        return None
+    path = root / source_digest()
+    os.environ["NUMBA_CACHE_DIR"] = os.environ[_OURS] = str(path)
+    if "numba" in sys.modules and str(path) != current:
+        sys.modules["numba"].config.reload_config()  # numba read its settings at import
     return path

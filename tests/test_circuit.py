@@ -50,6 +50,16 @@ def test_pcg_matches_dense_mna_reference(small_network, mode):
     assert np.max(np.abs(v - ref)) <= 1e-10 * np.max(np.abs(volts))
 
 
+@pytest.mark.parametrize("mode", [k for k in preconditioners.KINDS if k != "jacobi"])
+def test_a_fresh_factor_or_inverse_converges_within_two_iterations(small_network, mode):
+    # An exact preconditioner leaves only round-off to CG: 1 iteration in float64, 2 in
+    # float32 (a factor applied wrongly, e.g. its two triangular solves swapped, needs
+    # dozens and would still converge, so only the count shows it).
+    inputs, ground, g, volts, free = _setup(small_network)
+    _, its = _pcg(small_network, inputs, ground, g, volts, free, mode)
+    assert 1 <= its <= 2
+
+
 @pytest.mark.parametrize("mode", ["chol", "dense", "lowrank"])
 def test_pcg_with_a_stale_preconditioner_still_converges(small_network, mode):
     inputs, ground, g, volts, free = _setup(small_network)

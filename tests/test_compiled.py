@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+from types import SimpleNamespace
 
 from nwnbook import compiled
 
@@ -32,3 +33,23 @@ def test_a_cache_folder_set_by_the_user_is_kept(monkeypatch, tmp_path):
     monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path))
     assert compiled.configure_cache() is None
     assert os.environ["NUMBA_CACHE_DIR"] == str(tmp_path)
+
+
+def test_a_folder_nwnbook_chose_for_an_older_source_is_replaced(monkeypatch, tmp_path):
+    # A child process inherits the parent's choice; the source may have changed since.
+    stale = str(tmp_path / "nwnbook" / "numba" / "0123456789abcdef")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    monkeypatch.setenv("NUMBA_CACHE_DIR", stale)
+    monkeypatch.setenv("NWNBOOK_NUMBA_CACHE_DIR", stale)
+    monkeypatch.setattr(compiled, "sys", SimpleNamespace(modules={}))  # keep numba's settings
+    path = compiled.configure_cache()
+    assert path == tmp_path / "nwnbook" / "numba" / compiled.source_digest()
+    assert os.environ["NUMBA_CACHE_DIR"] == str(path)
+
+
+def test_an_unwritable_cache_home_falls_back_to_the_temporary_folder(monkeypatch, tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(blocker))  # a file: no folder below it
+    monkeypatch.setattr(compiled.tempfile, "gettempdir", lambda: str(tmp_path))
+    assert compiled.cache_root().parent.parent == tmp_path

@@ -32,8 +32,9 @@ def test_every_step_satisfies_kirchhoff_and_stays_in_range(small_network, mode):
     residual = kcl_residual(res.node_voltages, res.conductance, small_network.edges, sim.free)
     currents = kcl_residual(res.node_voltages, res.conductance, small_network.edges, sim.inputs)
     assert np.all(np.abs(residual).max(axis=1) <= 1e-9 * np.abs(currents).sum(axis=1))
-    low = np.minimum(drive.min(axis=1), 0.0)[:, None] - 1e-12
-    high = np.maximum(drive.max(axis=1), 0.0)[:, None] + 1e-12
+    slack = 10 * SolverOptions().vtol * np.abs(drive).max()  # the solver's tolerance
+    low = np.minimum(drive.min(axis=1), 0.0)[:, None] - slack
+    high = np.maximum(drive.max(axis=1), 0.0)[:, None] + slack
     assert np.all((res.node_voltages >= low) & (res.node_voltages <= high))
 
 
@@ -67,7 +68,7 @@ def test_dc_drive_switches_junctions_on_and_conductance_rises(small_network):
     res = sim.run(np.full((200, 1), 1.0), record=Record(nodes=None, network_conductance=True))
     g_net = res.network_conductance
     assert g_net[-1] > 100 * g_net[0]
-    assert np.all(np.diff(g_net) >= -1e-12 * g_net[1:])
+    assert np.all(np.diff(g_net) >= -10 * SolverOptions().vtol * g_net[1:])
 
 
 def test_conductance_decays_to_the_off_value_after_the_drive_stops(small_network):
@@ -202,7 +203,7 @@ def test_a_drive_that_switches_many_junctions_at_once_refreshes_before_the_solve
         drive
     )
     assert default.refactors > 10
-    assert default.iterations.mean() < 6  # never far behind a fresh factor (2 iterations)
+    assert default.iterations.mean() < 6  # never far behind a fresh factor (1-2 iterations)
     assert rent_only.iterations.mean() > 10 * default.iterations.mean()
 
 

@@ -76,7 +76,9 @@ def reduced_laplacian(
     n_nodes : int
     free : numpy.ndarray, shape (n_f,)
     dtype : numpy.float64 or numpy.float32
-        Precision of the result; each entry is summed in float64 and rounded once.
+        Precision of the result; each entry is summed in float64 and rounded once
+        (no node pair repeats, as :class:`~nwnbook.model.network.NanowireNetwork`
+        checks).
     """
     pos = -np.ones(n_nodes, dtype=np.int64)
     pos[free] = np.arange(free.size)

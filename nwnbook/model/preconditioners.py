@@ -101,7 +101,9 @@ class CholState(NamedTuple):
     """``chol``: the Cholesky factor ``L`` of ``A0 = L L^T`` (float64)."""
 
     factor: np.ndarray
-    """(n_f, n_f) C-contiguous view whose memory is ``L`` in Fortran order (as trsv reads)."""
+    """(n_f, n_f) C-contiguous view whose memory is ``L`` in Fortran order (as trsv reads);
+    the other triangle still holds entries of ``A0`` (trsv never reads them), so as a
+    NumPy matrix it is not ``L^T``."""
     blas_args: np.ndarray
     """int32 scalars for BLAS: n, 1, 'L', 'T', 'N'."""
     kind = "chol"
@@ -287,8 +289,8 @@ def _apply_dense32(state, diag, r, z):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True, inline="always")
-def _factor_solve(u, arg, x):  # pragma: no cover - compiled
-    """x <- (L L^T)^-1 x by two BLAS triangular solves (single or double by ``u``)."""
+def _factor_solve(factor, arg, x):  # pragma: no cover - compiled
+    """x <- (L L^T)^-1 x by two BLAS triangular solves (single or double by ``factor``)."""
     n, inc, lo, tr, no = (
         arg[0:].ctypes,
         arg[1:].ctypes,
@@ -296,12 +298,12 @@ def _factor_solve(u, arg, x):  # pragma: no cover - compiled
         arg[3:].ctypes,
         arg[4:].ctypes,
     )
-    if u.itemsize == 4:
-        _strsv(lo, no, no, n, u.ctypes, n, x.ctypes, inc)  # L w = x
-        _strsv(lo, tr, no, n, u.ctypes, n, x.ctypes, inc)  # L^T x = w
+    if factor.itemsize == 4:
+        _strsv(lo, no, no, n, factor.ctypes, n, x.ctypes, inc)  # L w = x
+        _strsv(lo, tr, no, n, factor.ctypes, n, x.ctypes, inc)  # L^T x = w
     else:
-        _dtrsv(lo, no, no, n, u.ctypes, n, x.ctypes, inc)
-        _dtrsv(lo, tr, no, n, u.ctypes, n, x.ctypes, inc)
+        _dtrsv(lo, no, no, n, factor.ctypes, n, x.ctypes, inc)
+        _dtrsv(lo, tr, no, n, factor.ctypes, n, x.ctypes, inc)
 
 
 @numba.njit(cache=True)

@@ -23,11 +23,12 @@ counts (``SolverOptions.refactor_cost``): most steps cost a few sparse mat-vecs 
 triangular solves. ``g`` is re-evaluated only for junctions whose state changed.
 
 Measured cost model at 500 nodes with switching activity (``chol32``; kernels timed
-alone): ~35 us for the residual and first preconditioner application, 45-65 us for
-the junction update (most of it the conductance of the ~3,000-5,000 junctions whose
-state moved), ~40 us per CG iteration (3-3.5 per step at ``vtol`` = 1e-10) and
-~0.85 ms per refresh (every ~20-30 steps of the Mackey-Glass drives);
-``studies/results/2026-12-16-solver-experiments.md``.
+alone): ~21 us for the residual and ~25-30 us for each preconditioner application
+(two float32 triangular solves), 14-20 us per mat-vec (so ~40-50 us per CG iteration,
+3-3.5 per step at ``vtol`` = 1e-10), 45-65 us for the junction update (most of it the
+conductance of the ~3,000-5,000 junctions whose state moved) and ~0.85 ms per refresh
+(under the tuned Mackey-Glass drives one every ~8 steps for non-VN and ~17 for VN, at
+``vtol`` = 1e-12); ``studies/results/2026-12-16-solver-experiments.md``.
 
 Examples
 --------
@@ -86,9 +87,11 @@ _MOVED_REL = 0.5
 _MOVED_BURST = 4.0
 # Refresh cost of each preconditioner in PCG iterations per free node, from interleaved
 # timings at 474 free nodes: a float32 Cholesky refresh (assembly + lower spotrf + the
-# return to Python) takes ~0.85 ms against ~45 us an iteration, and 20-30 iterations
+# return to Python) takes ~0.85 ms against ~40-50 us an iteration, and 20-30 iterations
 # are equally fast on the bench drives while 30 is 3-11 % faster under the Mackey-Glass
-# drives; float64 Cholesky 1.25-1.4 ms; inverse 4.6-5.7 ms.
+# drives; float64 Cholesky 1.25-1.4 ms; inverse 4.6-5.7 ms. The rent counts iterations
+# beyond two per solve although a fresh float32 factor needs one at vtol = 1e-10: the
+# factor 1/16 was chosen with that count.
 _REFRESH_FACTOR = {
     "chol": 1 / 16,
     "chol32": 1 / 16,
