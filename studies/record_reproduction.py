@@ -47,10 +47,13 @@ def case_record(case, profile, layout: ResultsLayout, storage) -> dict:
     states: dict[str, int] = {}
     for t in study.trials:
         states[t.state.name] = states.get(t.state.name, 0) + 1
-    trial_wall = [
-        (t.datetime_complete - t.datetime_start).total_seconds()
-        for t in study.trials
-        if t.datetime_complete is not None and t.datetime_start is not None
+    done = [t for t in study.trials if t.datetime_complete and t.datetime_start]
+    trial_wall = [(t.datetime_complete - t.datetime_start).total_seconds() for t in done]
+    # Each trial ran one run per tuning realisation it reached (a pruned one fewer).
+    trial_steps = [
+        len(t.user_attrs.get("accuracies", []))
+        * simulated_steps(profile.configure(case, trial_params(t), horizon=100))
+        for t in done
     ]
     out = {
         "method": case.method,
@@ -59,6 +62,8 @@ def case_record(case, profile, layout: ResultsLayout, storage) -> dict:
         "finished_trials": states.get("COMPLETE", 0) + states.get("PRUNED", 0),
         "trial_states": states,
         "trial_wall_s_total": sum(trial_wall),
+        "trial_simulated_steps_total": sum(trial_steps),
+        "trial_us_per_simulated_step": 1e6 * sum(trial_wall) / max(1, sum(trial_steps)),
         "best_trial": study.best_trial.number,
         "best_tuning_accuracy": study.best_value,
         "best_params": trial_params(study.best_trial),
@@ -141,13 +146,20 @@ def markdown(record: dict, layout: ResultsLayout) -> str:
             f"| {s['step']} | {s['wall_s'] / 60:.1f} | {trials} | "
             f"{'' if best is None else f'{best:.4f}'} |"
         )
-    lines += ["", "| case | µs per simulated step (evaluation runs, best) | best parameters |"]
-    lines += ["|---|---|---|"]
+    lines += [
+        "",
+        "| case | simulated steps in the study's trials | µs per step (trials) "
+        "| µs per step (evaluation runs, best) | best parameters |",
+        "|---|---|---|---|---|",
+    ]
     for c in record["cases"]:
         ev = c["evaluations"]["best"]
         params = ", ".join(f"{k} = {v:.4g}" for k, v in c["best_params"].items())
-        cost = f"{ev['us_per_simulated_step']:.0f}"
-        lines.append(f"| {c['method']} τ = {c['tau']} | {cost} | {params} |")
+        lines.append(
+            f"| {c['method']} τ = {c['tau']} | {c['trial_simulated_steps_total']:,} "
+            f"| {c['trial_us_per_simulated_step']:.0f} | {ev['us_per_simulated_step']:.0f} "
+            f"| {params} |"
+        )
     table = (layout.base / "table1.md").read_text().replace(str(REPO) + "/", "")
     return "\n".join(lines) + "\n\n" + table.replace("# Table 1", "## Table 1", 1)
 
