@@ -32,7 +32,7 @@ def test_every_step_satisfies_kirchhoff_and_stays_in_range(small_network, mode):
     residual = kcl_residual(res.node_voltages, res.conductance, small_network.edges, sim.free)
     currents = kcl_residual(res.node_voltages, res.conductance, small_network.edges, sim.inputs)
     assert np.all(np.abs(residual).max(axis=1) <= 1e-9 * np.abs(currents).sum(axis=1))
-    slack = 10 * SolverOptions().vtol * np.abs(drive).max()  # the solver's tolerance
+    slack = 10 * sim.solver.tolerance(sim.free.size) * np.abs(drive).max()
     low = np.minimum(drive.min(axis=1), 0.0)[:, None] - slack
     high = np.maximum(drive.max(axis=1), 0.0)[:, None] + slack
     assert np.all((res.node_voltages >= low) & (res.node_voltages <= high))
@@ -68,7 +68,7 @@ def test_dc_drive_switches_junctions_on_and_conductance_rises(small_network):
     res = sim.run(np.full((200, 1), 1.0), record=Record(nodes=None, network_conductance=True))
     g_net = res.network_conductance
     assert g_net[-1] > 100 * g_net[0]
-    assert np.all(np.diff(g_net) >= -10 * SolverOptions().vtol * g_net[1:])
+    assert np.all(np.diff(g_net) >= -10 * sim.solver.tolerance(sim.free.size) * g_net[1:])
 
 
 def test_conductance_decays_to_the_off_value_after_the_drive_stops(small_network):
@@ -170,6 +170,12 @@ def test_bad_substeps_and_solver_options_are_refused(small_network):
         SolverOptions(preconditioner="lu")
     with pytest.raises(ValueError, match="vtol"):
         SolverOptions(vtol=0.0)
+
+
+def test_the_default_tolerance_is_tighter_for_jacobi_whose_error_estimate_falls_short():
+    assert SolverOptions().tolerance(474) == 1e-10  # chol32: the estimate is close
+    assert SolverOptions().tolerance(5000) == 1e-12  # jacobi
+    assert SolverOptions(vtol=1e-8).tolerance(5000) == 1e-8
 
 
 def test_bad_initial_state_is_refused(small_network):

@@ -111,11 +111,14 @@ class SolverOptions:
     preconditioner : {"auto", "chol", "chol32", "lowrank", "dense", "dense32", "jacobi"}
         See :mod:`nwnbook.model.preconditioners`. ``auto`` picks ``chol32`` up to 750 free
         nodes and ``jacobi`` above.
-    vtol : float
-        Stop when the estimated voltage error is at most ``vtol`` times the largest
-        electrode voltage magnitude of this or the previous step, and at least
-        ``vtol`` x 1 uV (default 1e-10: the bench finds node voltages within ~1e-10,
-        relative, of the dense solve).
+    vtol : float or None
+        Stop when the estimated voltage error ``max |M^-1 r|`` is at most ``vtol``
+        times the largest electrode voltage magnitude of this or the previous step,
+        and at least ``vtol`` x 1 uV. ``None`` (default): 1e-10 with a factor or an
+        inverse, whose estimate is close to the true error (the bench finds node
+        voltages within ~1e-10, relative, of the dense solve), and 1e-12 with Jacobi,
+        whose estimate falls short of the error by a factor that grows with the
+        network (2.2e-9 at 5,000 nodes with 1e-10, 1.6e-11 with 1e-12).
     refactor_cost : float or None
         Cost of refreshing the preconditioner, in PCG iterations. The loop refreshes it
         once the iterations beyond two per solve, summed since the last refresh, reach
@@ -133,7 +136,7 @@ class SolverOptions:
     """
 
     preconditioner: str = "auto"
-    vtol: float = 1e-10
+    vtol: float | None = None
     refactor_cost: float | None = None
     max_iter: int = 2000
     lowrank_max: int = 64
@@ -147,7 +150,10 @@ class SolverOptions:
                 + "; "
                 f"got {self.preconditioner!r}"
             )
-        check_real("SolverOptions.vtol", self.vtol, 0, 1e-3, low_open=True, high_open=True)
+        if self.vtol is not None:
+            check_real(
+                "SolverOptions.vtol (None or)", self.vtol, 0, 1e-3, low_open=True, high_open=True
+            )
         if self.refactor_cost is not None:
             check_real("SolverOptions.refactor_cost (None or)", self.refactor_cost, low=1)
         check_int("SolverOptions.max_iter", self.max_iter, low=1)
@@ -161,6 +167,12 @@ class SolverOptions:
         if self.refactor_cost is not None:
             return self.refactor_cost
         return max(8.0, n_free * _REFRESH_FACTOR[self.resolve(n_free)])
+
+    def tolerance(self, n_free: int) -> float:
+        """The ``vtol`` used for ``n_free`` free nodes."""
+        if self.vtol is not None:
+            return self.vtol
+        return 1e-12 if self.resolve(n_free) == "jacobi" else 1e-10
 
     def resolve(self, n_free: int) -> str:
         """The preconditioner actually used for ``n_free`` free nodes."""
@@ -572,7 +584,7 @@ class Simulator:
         )
         settings = LoopSettings(
             dt=self.dt,
-            vtol=self.solver.vtol,
+            vtol=self.solver.tolerance(self.free.size),
             max_iter=self.solver.max_iter,
             refresh_cost=float(self._refresh_cost),
             refreshable=self.mode != "jacobi",
