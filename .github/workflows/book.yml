@@ -2,9 +2,10 @@
 # 10 evaluation realisations, T = 500) and publish it to GitHub Pages on every push to
 # main. The results are cached under a key made from the package's source, so a push
 # that changes only prose rebuilds the chapters from the cached results; a change to the
-# package recomputes everything. The timeout is the measured from-scratch time on 2
-# cores (studies/results/2026-12-16-paper-profile.md) plus margin for the tests and
-# the chapters; hosted runners with more cores take less.
+# package recomputes everything. The timeout: `nwnbook reproduce --profile paper` took
+# 60.3 min from scratch on 2 cores (studies/results/2026-12-16-paper-profile-2.md), the
+# tests ~6 min; the paper-profile chapters (chapter 7's 80 network-size and readout runs)
+# have not been timed, so the margin is wide. Hosted runners with more cores take less.
 name: book
 
 on:
