@@ -4,8 +4,9 @@
 # that changes only prose rebuilds the chapters from the cached results; a change to the
 # package recomputes everything. The timeout: `nwnbook reproduce --profile paper` took
 # 60.3 min from scratch on 2 cores (studies/results/2026-12-16-paper-profile-2.md), the
-# tests ~6 min; the paper-profile chapters (chapter 7's 80 network-size and readout runs)
-# have not been timed, so the margin is wide. Hosted runners with more cores take less.
+# tests ~6 min and the chapters (chapter 7's network-size and readout runs included)
+# 3.5 min from those results: ~70 min, given twice that. Hosted runners with more cores
+# take less.
 name: book
 
 on:
@@ -25,7 +26,7 @@ concurrency:
 jobs:
   build:
     runs-on: ubuntu-latest
-    timeout-minutes: 240
+    timeout-minutes: 150
     steps:
       - uses: actions/checkout@v4
       - uses: actions/setup-python@v5
