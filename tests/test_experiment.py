@@ -86,10 +86,22 @@ def test_a_divergence_after_step_100_keeps_the_t100_score():
     y = mackey_glass(1200).raw
     cfg = ExperimentConfig("nonvn", 18, **SMALL)
     true, pred, other = y[:500], y[:500] + 0.01, y[600:1100]
-    m = _metrics(cfg, true, pred, other, true, pred, 0.9, 1.0, diverged_at=150)
+    m = _metrics(cfg, true, pred, other, true, pred, 0.9, 1.0, np.ptp(y), diverged_at=150)
     assert m["diverged"] and not m["diverged_100"] and m["diverged_500"]
     assert m["nrmse_100"] < 0.1 and m["nrmse_500"] == NRMSE_DIVERGED
+    assert m["nrmse_series_100"] < 0.1 and m["nrmse_series_500"] == NRMSE_DIVERGED
     assert m["js_500"] == JS_MAX
+
+
+def test_the_series_range_reading_divides_the_same_error_by_the_whole_series_range(
+    nonvn_run,
+):
+    m = nonvn_run.metrics
+    window = np.ptp(nonvn_run.y_true[:100])
+    # Same RMSE, two ranges: the ratio of the two NRMSEs is the ratio of the ranges.
+    series = window * m["nrmse_100"] / m["nrmse_series_100"]
+    assert series >= window
+    assert m["accuracy_series_100"] == 1.0 - m["nrmse_series_100"]
 
 
 def test_a_nonvn_readout_can_use_a_seeded_subset_of_the_free_nodes():

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from nwnbook.errors import NwnbookError
 from nwnbook.task.metrics import (
     JS_MAX,
     accuracy,
@@ -98,3 +99,15 @@ def test_decay_time_refuses_bad_arguments(kwargs, message):
     args = {"x": np.linspace(1, 0, 100), "dt": 0.1, "start": 0, **kwargs}
     with pytest.raises(ValueError, match=message):
         decay_time(**args)
+
+
+def test_nrmse_divides_by_a_given_range_instead_of_the_window_range():
+    t, p = np.array([0.0, 1.0, 0.0, 1.0]), np.array([0.1, 0.9, 0.1, 0.9])
+    assert nrmse(t, p) == pytest.approx(0.1)
+    assert nrmse(t, p, span=2.0) == pytest.approx(0.05)
+
+
+@pytest.mark.parametrize("span", [0.0, -1.0, float("nan")])
+def test_nrmse_refuses_a_range_that_is_not_positive(span):
+    with pytest.raises(NwnbookError, match="span"):
+        nrmse(np.array([0.0, 1.0]), np.array([0.0, 1.0]), span=span)

@@ -36,10 +36,11 @@ __all__ = [
     "file_digest",
 ]
 
-EVALUATION_FORMAT = 3
+EVALUATION_FORMAT = 4
 """Version of the evaluation files; a file of another version is recomputed
 (2: a divergence after step 100 no longer voids the T = 100 metrics; 3: typed records,
-series sources and metric windows in the configuration)."""
+series sources and metric windows in the configuration; 4: NRMSE and accuracy over the
+range of the whole series beside those over the window's range)."""
 
 
 def file_digest(path: str | Path) -> str:

@@ -97,12 +97,14 @@ def table_markdown(rows: list[dict], which: str = "both") -> str:
         label = METHOD_LABEL[r["method"]]
         lines.append(
             f"| {case} | {label} | {r['source']} | {_pm(r, 'train_accuracy')} "
-            f"| {_pm(r, acc)} | {_pm(r, 'train_nrmse')} | {_pm(r, nr)} "
+            f"| {_pm(r, acc)} | {_pm(r, metric_key('accuracy_series', s))} "
+            f"| {_pm(r, 'train_nrmse')} | {_pm(r, nr)} "
             f"| {_pm(r, 'paper_' + acc)} | {r['diverged']}/{r['n']} |"
         )
         lines2.append(
             f"| {case} | {label} | {r['source']} | {_pm(r, nl, 3)} "
-            f"| {_pm(r, 'paper_' + nl, 3)} | {_pm(r, js, 3)} | {_pm(r, 'paper_' + js, 3)} "
+            f"| {_pm(r, metric_key('nrmse_series', w), 3)} | {_pm(r, 'paper_' + nl, 3)} "
+            f"| {_pm(r, js, 3)} | {_pm(r, 'paper_' + js, 3)} "
             f"| {_pm(r, metric_key('js_calibration', w), 3)} "
             f"| {_pm(r, metric_key('floor_mean_accuracy', s), 3)} "
             f"| {_pm(r, metric_key('floor_last_value_accuracy', s), 3)} "
@@ -110,15 +112,17 @@ def table_markdown(rows: list[dict], which: str = "both") -> str:
         )
     s, w = (rows[0]["score_window"], rows[0]["long_window"]) if rows else (100, 500)
     head = (
-        "| τ | method | params | train accuracy | autonomous accuracy | train NRMSE "
+        "| τ | method | params | train accuracy | autonomous accuracy "
+        "| autonomous accuracy, series range | train NRMSE "
         "| autonomous NRMSE | paper autonomous accuracy | diverged |\n"
-        "|---|---|---|---|---|---|---|---|---|\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n"
     )
     head2 = (
-        f"| τ | method | params | NRMSE T={w} | paper | JS T={w} | paper | JS of two true "
+        f"| τ | method | params | NRMSE T={w} | NRMSE T={w}, series range | paper "
+        f"| JS T={w} | paper | JS of two true "
         f"windows | floor accuracy T={s}: mean | floor: last value | valid steps "
         "| Lyapunov times |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
     )
     table1 = head + "\n".join(lines) + "\n"
     long = head2 + "\n".join(lines2) + "\n"

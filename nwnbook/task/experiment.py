@@ -491,6 +491,7 @@ def _result(
         y_train_pred,
         train_mean=float(y[:m_total].mean()),
         last_value=float(y[m_total - 1]),
+        series_range=float(np.ptp(y)),
         diverged_at=diverged_at,
     )
     iterations = np.concatenate(
@@ -517,8 +518,19 @@ def _result(
 
 
 def _metrics(
-    c, y_true, y_pred, y_other, y_train_true, y_train_pred, train_mean, last_value, diverged_at
+    c,
+    y_true,
+    y_pred,
+    y_other,
+    y_train_true,
+    y_train_pred,
+    train_mean,
+    last_value,
+    series_range,
+    diverged_at,
 ) -> dict:
+    """Every metric of a run; ``series_range`` is the range of the whole generated series
+    (training, scored and calibration windows), the second reading of Eq. 5's range."""
     diverged = diverged_at is not None
     out: dict = {"diverged": diverged, "diverged_at": diverged_at}
     for n in sorted({c.score_window, c.long_window}):
@@ -531,6 +543,9 @@ def _metrics(
         value = NRMSE_DIVERGED if hit else nrmse(t, p)
         out[metric_key("nrmse", n)] = value
         out[metric_key("accuracy", n)] = 1.0 - value
+        value = NRMSE_DIVERGED if hit else nrmse(t, p, span=series_range)
+        out[metric_key("nrmse_series", n)] = value
+        out[metric_key("accuracy_series", n)] = 1.0 - value
         fl = floors(t, train_mean, last_value)
         out[metric_key("floor_mean_accuracy", n)] = fl["mean"]
         out[metric_key("floor_last_value_accuracy", n)] = fl["last_value"]

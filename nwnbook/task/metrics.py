@@ -1,7 +1,9 @@
 """The paper's metrics and the floors every result is compared with.
 
 - NRMSE (paper Eq. 5, :eq:`eq-nrmse`): RMSE divided by the range ``max(y) - min(y)``
-  of the *true* signal over the evaluated window; accuracy = 1 - NRMSE.
+  of the *true* signal over the evaluated window; accuracy = 1 - NRMSE. The second
+  reading of the paper's words, the range of the whole rescaled series, is stored
+  beside it (``nrmse_series``, ``accuracy_series``).
 - Normalised power spectral density with a pinned estimator (the paper does not state
   one, and it dominates the JS value): Welch, Hann window, ``nperseg = min(256, n)``,
   50 % overlap, constant detrend, density scaling; divided by its sum.
@@ -62,6 +64,8 @@ PSD_NPERSEG = 256
 WINDOW_METRICS = (
     "accuracy",
     "nrmse",
+    "accuracy_series",
+    "nrmse_series",
     "floor_mean_accuracy",
     "floor_last_value_accuracy",
     "diverged",
@@ -79,9 +83,11 @@ def summary_keys(score_window: int, long_window: int) -> tuple[str, ...]:
     return (
         metric_key("accuracy", score_window),
         metric_key("nrmse", score_window),
+        metric_key("accuracy_series", score_window),
         "train_accuracy",
         "train_nrmse",
         metric_key("nrmse", long_window),
+        metric_key("nrmse_series", long_window),
         metric_key("js", long_window),
         metric_key("js_calibration", long_window),
         metric_key("floor_mean_accuracy", score_window),
@@ -103,18 +109,32 @@ def _pair(y_true: np.ndarray, y_pred: np.ndarray) -> tuple[np.ndarray, np.ndarra
     return t, p
 
 
-def nrmse(y_true: np.ndarray, y_pred: np.ndarray) -> float:
-    """RMSE / (max(y_true) - min(y_true)) over the window (paper Eq. 5).
+def nrmse(y_true: np.ndarray, y_pred: np.ndarray, span: float | None = None) -> float:
+    """RMSE / range (paper Eq. 5).
+
+    The paper divides by "the range of the true signal" of signals "rescaled to [0, 1]",
+    which reads two ways: the range of the true signal over the scored window (the
+    default here), or the range of the whole rescaled series (pass it as ``span``).
+
+    Parameters
+    ----------
+    y_true, y_pred : numpy.ndarray, shape (T,)
+    span : float, optional
+        The range to divide by (> 0); default ``max(y_true) - min(y_true)``.
 
     Raises
     ------
-    ValueError
-        If the true signal is constant over the window (range 0).
+    NwnbookError
+        If the true signal is constant over the window (range 0) and no ``span`` is
+        given, or ``span`` is not positive.
     """
     t, p = _pair(y_true, y_pred)
-    span = float(t.max() - t.min())
-    if span <= 0:
-        raise NwnbookError("y_true is constant over the window: NRMSE is undefined")
+    if span is None:
+        span = float(t.max() - t.min())
+        if span <= 0:
+            raise NwnbookError("y_true is constant over the window: NRMSE is undefined")
+    elif not (math.isfinite(span) and span > 0):
+        raise NwnbookError(f"span must be a positive range, got {span!r}")
     return float(np.sqrt(np.mean((p - t) ** 2)) / span)
 
 
