@@ -35,7 +35,7 @@ Examples
 ...                        n_nodes=40, n_inputs=4)
 >>> result = run_experiment(cfg)
 >>> sorted(k for k in result.metrics if k.startswith("accuracy"))
-['accuracy_100']
+['accuracy_100', 'accuracy_series_100']
 >>> result.y_pred.shape
 (100,)
 """
