@@ -14,9 +14,9 @@ from threadpoolctl import threadpool_limits
 
 from nwnbook.model import Record, Simulator, SolverOptions, choose_electrodes, paper_network
 from nwnbook.model.electrodes import free_nodes
+from nwnbook.pipeline.bench import mackey_glass_drive
 from nwnbook.pipeline.profiles import get_profile
 from nwnbook.task import Case
-from nwnbook.task.inputs import InputScheme, Normaliser, make_input_map
 from nwnbook.task.readout import select_readout_nodes
 
 
@@ -25,10 +25,7 @@ def main() -> None:
     net = paper_network(cfg.network_seed, n_nodes=cfg.n_nodes)
     inputs, ground = choose_electrodes(net.n_nodes, cfg.n_inputs, cfg.electrode_seed)
     nodes = select_readout_nodes(free_nodes(net.n_nodes, inputs, ground), cfg.n_readout, 0)
-    y = cfg.series.generate(1000)
-    u = Normaliser.fit(y, cfg.normalisation).forward(y)
-    scheme = InputScheme(cfg.scheme, cfg.alpha, cfg.normalisation)
-    drive = make_input_map(scheme, cfg.n_inputs, cfg.weight_seed).voltages(u)
+    drive, _, _ = mackey_glass_drive("vn", 1000)  # the same defaults as cfg
     for pc in ("chol32", "lowrank", "jacobi"):
         for recorded in (tuple(int(k) for k in nodes), None):
             sim = Simulator(net, inputs, ground, cfg.sim_dt, solver=SolverOptions(pc))

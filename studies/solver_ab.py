@@ -5,8 +5,9 @@ fields) runs every drive on the generated 500-node network (seed 0, 25 inputs + 
 ground) after a warm-up, in interleaved rounds; the table gives the median us per
 simulated step, PCG iterations per step and refreshes per 1,000 steps. The drives:
 
-- ``nonvn`` / ``vn``: the Mackey-Glass series through the weighted input map with the
-  tau = 18 defaults of each method (1,200 input values at 50 ms; 150 at 20 x 2.5 ms);
+- ``nonvn`` / ``vn``: the protocol's drives at the tau = 18 defaults of each method
+  (:func:`nwnbook.pipeline.bench.mackey_glass_drive`; 1,200 input values at 50 ms; 150
+  at 20 x 2.5 ms);
 - ``10%`` / ``50%``: the bench's steady points (:func:`nwnbook.pipeline.bench.bench_drive`);
 - ``uniform``: one 0.6 V sine (period 2 s) on every electrode, which switches
   hundreds of junctions at once (the case of the predictive refresh rule).
@@ -30,28 +31,17 @@ import numpy as np
 from threadpoolctl import threadpool_limits
 
 from nwnbook.model import Record, Simulator, SolverOptions, choose_electrodes, paper_network
-from nwnbook.pipeline.bench import bench_drive
-from nwnbook.pipeline.profiles import get_profile
-from nwnbook.task import Case
-from nwnbook.task.inputs import InputScheme, Normaliser, make_input_map
+from nwnbook.pipeline.bench import bench_drive, mackey_glass_drive
 
 WARMUP = 300
 
 
-def _mackey_glass(method: str) -> tuple[float, int, np.ndarray]:
-    cfg = get_profile("quick").configure(Case(method, 18)).with_seed(0)
-    y = cfg.series.generate(3000)
-    u = Normaliser.fit(y, cfg.normalisation).forward(y)
-    imap = make_input_map(
-        InputScheme(cfg.scheme, cfg.alpha, cfg.normalisation), cfg.n_inputs, cfg.weight_seed
-    )
-    n = 1200 if method == "nonvn" else 150
-    return cfg.sim_dt, cfg.substeps, imap.voltages(u)[: WARMUP + n]
-
-
 def drives() -> dict[str, tuple[float, int, np.ndarray]]:
     """``name -> (dt (s), sub-steps, drive (S, 25))``; the first ``WARMUP`` rows warm up."""
-    out = {"nonvn": _mackey_glass("nonvn"), "vn": _mackey_glass("vn")}
+    out = {}
+    for method, n in (("nonvn", 1200), ("vn", 150)):
+        volts, dt, substeps = mackey_glass_drive(method, WARMUP + n)
+        out[method] = (dt, substeps, volts)
     for name, amplitude in (("10%", 0.005274338135156116), ("50%", 0.059019577164802633)):
         out[name] = (0.05, 1, bench_drive(WARMUP + 1200, amplitude, 0, 0.05))
     t = np.arange(WARMUP + 400)

@@ -74,25 +74,45 @@ VN_WARMUP_INPUTS = 200
 """Input values of warm-up before the VN sub-step point is timed."""
 
 
-def vn_substep_drive(n_steps: int) -> tuple[np.ndarray, float, int]:
-    """The VN sub-step point's drive: ``(drive (warm-up + n_steps, 25) V, dt s, warm-up steps)``.
+def mackey_glass_drive(method: str, n_values: int) -> tuple[np.ndarray, float, int]:
+    """The protocol's drive of ``method`` at its tau = 18 defaults
+    (:data:`nwnbook.task.paper.DEFAULTS`): the Mackey-Glass series, normalised as in the
+    protocol, through the weighted input map.
 
-    The VN tau = 18 defaults' weighted input map of the Mackey-Glass series (normalised
-    as in the protocol), each input value repeated for its 20 sub-steps of ``T / 20``.
+    Returns
+    -------
+    volts : numpy.ndarray, shape (n_values, 25)
+        Electrode voltages (V), one row per input value.
+    dt : float
+        Simulated step (s).
+    substeps : int
+        Simulated steps each input value is held for (20 for VN, 1 for non-VN).
     """
     from ..task import Case
     from ..task.inputs import InputScheme, Normaliser, make_input_map
     from ..task.paper import DEFAULTS
 
-    cfg = replace(DEFAULTS[Case("vn", 18)], n_inputs=N_INPUTS)
-    warmup = VN_WARMUP_INPUTS * cfg.substeps
-    n_values = -(-(warmup + n_steps) // cfg.substeps)
+    cfg = replace(DEFAULTS[Case(method, 18)], n_inputs=N_INPUTS)
     y = cfg.series.generate(n_values)
     u = Normaliser.fit(y, cfg.normalisation).forward(y)
     scheme = InputScheme(cfg.scheme, cfg.alpha, cfg.normalisation)
     volts = make_input_map(scheme, N_INPUTS, cfg.weight_seed).voltages(u)
-    drive = np.repeat(volts, cfg.substeps, axis=0)[: warmup + n_steps]
-    return drive, cfg.sim_dt, warmup
+    return volts, cfg.sim_dt, cfg.substeps
+
+
+def vn_substep_drive(n_steps: int) -> tuple[np.ndarray, float, int]:
+    """The VN sub-step point's drive: ``(drive (warm-up + n_steps, 25) V, dt s, warm-up steps)``.
+
+    :func:`mackey_glass_drive` for VN, each input value repeated for its 20 sub-steps of
+    ``T / 20``.
+    """
+    from ..task import Case
+    from ..task.paper import DEFAULTS
+
+    sub = DEFAULTS[Case("vn", 18)].substeps
+    warmup = VN_WARMUP_INPUTS * sub
+    volts, dt, _ = mackey_glass_drive("vn", -(-(warmup + n_steps) // sub))
+    return np.repeat(volts, sub, axis=0)[: warmup + n_steps], dt, warmup
 
 
 def bench_drive(n_steps: int, amplitude: float, seed: int, dt: float) -> np.ndarray:
