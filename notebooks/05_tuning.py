@@ -59,7 +59,7 @@ reproduce(PROFILE.name, results=LAYOUT.root, progress=False)  # reads the result
 storage = make_storage(None, LAYOUT)
 studies = {
     c: optuna.load_study(
-        study_name=study_name(c, PROFILE.space, PROFILE.name, PROFILE.ridge_search), storage=storage
+        study_name=study_name(c, PROFILE.space, PROFILE, PROFILE.ridge_search), storage=storage
     )
     for c in CASES
 }

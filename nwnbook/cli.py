@@ -90,6 +90,16 @@ def _case(args):
     return Case(args.method, args.tau)
 
 
+def _profile(args):
+    """The profile named by ``--profile``, read literally with ``--literal``, with
+    ``--windows`` windows per evaluation realisation."""
+    from .pipeline.profiles import get_profile
+
+    prof = get_profile(args.profile)
+    prof = prof.literal() if args.literal else prof
+    return replace(prof, n_windows=args.windows) if args.windows else prof
+
+
 def _cmd_network(args) -> int:
     net = _load_network(args)
     summary = net.summary()
@@ -172,6 +182,7 @@ _OVERRIDES = {
     "scheme": str,
     "normalisation": str,
     "washout": int,
+    "series_offset": int,
     "horizon": int,
     "score_window": int,
     "long_window": int,
@@ -211,7 +222,7 @@ def _cmd_tune(args) -> int:
     summary = tune(
         _case(args),
         trials=args.trials,
-        profile=args.profile,
+        profile=_profile(args),
         storage=args.storage,
         name=args.study,
         space=args.space,
@@ -231,9 +242,10 @@ def _cmd_evaluate(args) -> int:
     from .pipeline.tables import table_markdown, table_rows, write_tables
 
     case = _case(args)
+    prof = _profile(args)
     ev = evaluate(
         case,
-        profile=args.profile,
+        profile=prof,
         source=args.params,
         storage=args.storage,
         study=args.study,
@@ -244,8 +256,8 @@ def _cmd_evaluate(args) -> int:
         force=args.force,
         ridge_search=args.ridge_search,
     )
-    stem = ResultsLayout(args.results, ev.profile).case_table(case, args.params)
-    write_tables([ev], stem, {"profile": args.profile, "params": args.params})
+    stem = ResultsLayout(args.results, ev.profile).case_table(case, args.params, prof.n_windows)
+    write_tables([ev], stem, {"profile": prof.name, "params": args.params})
     if args.json:
         body = {
             "origin": ev.origin,
@@ -264,8 +276,9 @@ def _cmd_reproduce(args) -> int:
     from .pipeline.layout import ResultsLayout
     from .pipeline.protocol import reproduce
 
+    prof = _profile(args)
     record = reproduce(
-        args.profile,
+        prof,
         workers=args.workers,
         storage=args.storage,
         results=args.results,
@@ -273,7 +286,7 @@ def _cmd_reproduce(args) -> int:
         progress=not args.quiet,
         ridge_search=args.ridge_search,
     )
-    layout = ResultsLayout(args.results, args.profile)
+    layout = ResultsLayout(args.results, prof.name)
     print((layout.base / record["table"]).read_text())
     log = layout.reproduce_log
     print(f"total wall {record['provenance']['wall_s']:.0f} s; steps in {log}")
@@ -294,6 +307,17 @@ def _protocol_args(p: argparse.ArgumentParser, workers_default: int | None = Non
     )
     p.add_argument("--results", type=_results_dir, default=Path("results"), help="results root")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
+    p.add_argument(
+        "--literal",
+        action="store_true",
+        help="the paper's protocol read literally: one fixed window for every realisation, "
+        "tuning scored over T = 100 only (results under <profile>-literal)",
+    )
+    p.add_argument(
+        "--windows",
+        type=_positive_int,
+        help="windows per evaluation realisation (default 1; each a run of its own)",
+    )
     p.add_argument(
         "--ridge-search",
         choices=["tpe", "grid"],

@@ -41,7 +41,7 @@ def case_record(case, profile, layout: ResultsLayout, storage) -> dict:
     import optuna
 
     study = optuna.load_study(
-        study_name=study_name(case, profile.space, profile.name, profile.ridge_search),
+        study_name=study_name(case, profile.space, profile, profile.ridge_search),
         storage=storage,
     )
     states: dict[str, int] = {}

@@ -114,6 +114,20 @@ def test_tune_runs_a_resumable_study_from_the_command_line(tmp_path, capsys):
     assert json.loads(capsys.readouterr().out)["finished_trials"] == 3
 
 
+def test_evaluate_takes_the_literal_protocol_and_several_windows(tmp_path, capsys):
+    base = ["evaluate", "--method", "vn", "--profile", "smoke", "--params", "default"]
+    base += ["--results", str(tmp_path), "--workers", "1", "--quiet", "--json"]
+    assert main([*base, "--literal"]) == 0
+    literal = json.loads(capsys.readouterr().out)
+    assert main([*base, "--windows", "2"]) == 0
+    windows = json.loads(capsys.readouterr().out)
+    assert windows["summary"]["n"] == 2 * literal["summary"]["n"]
+    assert (tmp_path / "smoke-literal" / "evaluation" / "vn-tau18-default.json").exists()
+    assert (tmp_path / "smoke" / "evaluation" / "vn-tau18-default-w2.json").exists()
+    assert main([*base, "--literal", "--windows", "2"]) == 2
+    assert "n_windows must be 1 with the fixed window draw" in capsys.readouterr().err
+
+
 def test_predict_accepts_any_mackey_glass_delay(capsys):
     args = ["predict", "--tau", "17", "--n-nodes", "40", "--t-train", "100", "--washout", "20"]
     assert main([*args, "--horizon", "100", "--json", "--quiet"]) == 0

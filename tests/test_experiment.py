@@ -104,6 +104,17 @@ def test_the_series_range_reading_divides_the_same_error_by_the_whole_series_ran
     assert m["accuracy_series_100"] == 1.0 - m["nrmse_series_100"]
 
 
+def test_a_series_offset_moves_the_whole_run_along_the_series(nonvn_run):
+    offset = 1234
+    moved = run_experiment(replace(nonvn_run.config, series_offset=offset))
+    c = nonvn_run.config
+    m_total = c.washout + c.t_train + 1
+    y = c.series.generate(offset + m_total + c.horizon)
+    np.testing.assert_array_equal(moved.y_true, y[offset + m_total :])
+    np.testing.assert_array_equal(moved.y_train_true, y[offset + c.washout + 1 : offset + m_total])
+    assert not np.array_equal(moved.y_true, nonvn_run.y_true)
+
+
 def test_a_nonvn_readout_can_use_a_seeded_subset_of_the_free_nodes():
     cfg = ExperimentConfig("nonvn", 18, nonvn_nodes=12, **SMALL)
     r = run_experiment(cfg)
@@ -151,6 +162,7 @@ def test_paper_presets_carry_the_papers_hyperparameters():
         ({"ridge": float("nan")}, "ridge"),
         ({"nonvn_nodes": 0}, "nonvn_nodes"),
         ({"nonvn_nodes": 475}, "nonvn_nodes"),
+        ({"series_offset": -1}, "series_offset"),
     ],
 )
 def test_bad_configurations_are_refused_by_name(kwargs, message):

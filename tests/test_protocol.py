@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 import optuna
 import pytest
 
 from nwnbook.cli import main
+from nwnbook.errors import NwnbookError
 from nwnbook.pipeline.layout import ResultsLayout
 from nwnbook.pipeline.profiles import get_profile
 from nwnbook.pipeline.protocol import evaluate, load_evaluation, reproduce, resolve_params
@@ -16,6 +18,7 @@ from nwnbook.pipeline.tables import table_markdown, table_rows
 from nwnbook.pipeline.tuning import SPACES, start_params
 from nwnbook.task import CASES, Case
 from nwnbook.task.paper import PAPER_TABLE1
+from nwnbook.task.windows import window_offset
 
 optuna.logging.set_verbosity(optuna.logging.WARNING)
 
@@ -37,6 +40,47 @@ def test_evaluation_uses_fresh_seeds_and_never_the_tuning_ones(tmp_path):
     assert not set(ev.seeds) & set(prof.tuning_seeds)
     assert [c.network_seed for c in ev.configs] == ev.seeds
     assert all(c.horizon == 500 for c in ev.configs)
+
+
+def test_each_evaluation_realisation_predicts_its_own_seeded_window(tmp_path):
+    ev = evaluate(
+        Case("nonvn", 18), "smoke", "default", workers=1, results=tmp_path, progress=False
+    )
+    offsets = [c.series_offset for c in ev.configs]
+    assert offsets == [window_offset(s) for s in ev.seeds] and len(set(offsets)) == len(offsets)
+    floors = [r.metrics["floor_mean_accuracy_100"] for r in ev.records]
+    assert len(set(floors)) == len(floors)  # the floors now have a spread
+
+
+def test_several_windows_per_realisation_are_runs_of_their_own(tmp_path):
+    prof = replace(get_profile("smoke"), n_windows=2)
+    ev = evaluate(Case("vn", 18), prof, "default", workers=1, results=tmp_path, progress=False)
+    assert ev.seeds == list(EVALUATION_SEEDS[: prof.n_eval_seeds])
+    assert [c.network_seed for c in ev.configs] == [s for s in ev.seeds for _ in range(2)]
+    assert len({r.file for r in ev.records}) == ev.summary.n == 2 * len(ev.seeds)
+    (row,) = table_rows([ev])
+    assert row["windows_per_realisation"] == 2
+    assert row["accuracy_100_worst"] == min(r.score for r in ev.records)
+
+
+def test_the_papers_literal_protocol_is_one_window_for_every_realisation(tmp_path):
+    prof = replace(get_profile("smoke"), window_draw="fixed", tuning_horizon=100)
+    ev = evaluate(Case("vn", 18), prof, "default", workers=1, results=tmp_path, progress=False)
+    assert {c.series_offset for c in ev.configs} == {0}
+    assert prof.objective_tag == "h100-fixed"
+
+
+@pytest.mark.parametrize(
+    ("changes", "message"),
+    [
+        ({"window_draw": "random"}, "window_draw"),
+        ({"window_draw": "fixed", "n_windows": 3}, "n_windows"),
+        ({"tuning_horizon": 50}, "tuning_horizon"),
+    ],
+)
+def test_bad_protocol_settings_are_refused_by_name(changes, message):
+    with pytest.raises(NwnbookError, match=message):
+        replace(get_profile("smoke"), **changes)
 
 
 def test_an_evaluation_is_reused_when_its_configurations_are_unchanged(tmp_path):

@@ -19,6 +19,7 @@ from matplotlib.figure import Figure
 from nwnbook import JunctionParams, Record, Simulator, choose_electrodes, paper_network
 from nwnbook.errors import NwnbookError
 from nwnbook.pipeline.layout import ResultsLayout
+from nwnbook.pipeline.profiles import get_profile
 from nwnbook.pipeline.protocol import load_evaluation, reproduce
 from nwnbook.pipeline.tuning import SPACES, make_storage, study_name
 from nwnbook.report import figures
@@ -57,7 +58,7 @@ def completed(reproduction):
     storage = make_storage(None, reproduction[0])
     return {
         case: optuna.load_study(
-            study_name=study_name(case, SMOKE_SPACE, "smoke"), storage=storage
+            study_name=study_name(case, SMOKE_SPACE, get_profile("smoke")), storage=storage
         ).get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
         for case in CASES
     }

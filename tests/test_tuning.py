@@ -72,7 +72,7 @@ def test_bad_configuration_is_refused_clearly(tmp_path, kwargs, message):
 
 def test_any_mackey_glass_delay_can_be_tuned(tmp_path):
     out = tune(Case("nonvn", 17), trials=1, profile="smoke", storage=str(tmp_path / "s.j"))
-    assert out["study"] == "nonvn-tau17-smoke-smoke" and out["finished_trials"] == 1
+    assert out["study"] == "nonvn-tau17-smoke-h500-seeded-smoke" and out["finished_trials"] == 1
 
 
 def test_an_empty_search_space_is_refused(tmp_path, monkeypatch):
@@ -203,6 +203,37 @@ def test_a_pruned_trial_stops_after_its_first_realisation_and_keeps_its_result()
     assert len(trial.user_attrs["accuracies"]) == 1
 
 
+@pytest.mark.parametrize(
+    ("diverged_at", "score"), [(None, 0.9), (150, -1.0), (450, -1.0), (20, -1.0)]
+)
+def test_a_tuning_run_that_diverges_anywhere_in_its_horizon_scores_minus_one(diverged_at, score):
+    from nwnbook.pipeline.tuning import run_score
+    from nwnbook.task.experiment import ExperimentConfig, ExperimentResult
+
+    metrics = {"diverged": diverged_at is not None, "accuracy_100": 0.9}
+    result = ExperimentResult(ExperimentConfig(), metrics, *[None] * 4)
+    assert run_score(result) == score
+
+
+def test_the_objective_runs_each_tuning_realisation_on_its_own_window_for_the_long_horizon(
+    monkeypatch,
+):
+    from nwnbook.pipeline import tuning
+
+    seen, real = [], tuning.run_ridges
+
+    def fake(config, ridges):
+        seen.append(config)
+        return real(config, ridges)
+
+    monkeypatch.setattr(tuning, "run_ridges", fake)
+    prof = get_profile("smoke")
+    tuning.objective(Case("vn", 18), {}, prof)
+    assert [c.network_seed for c in seen] == list(prof.tuning_seeds)
+    assert len({c.series_offset for c in seen}) == len(seen)
+    assert {c.horizon for c in seen} == {prof.tuning_horizon} == {500}
+
+
 def test_pruned_trials_count_towards_the_budget(tmp_path, monkeypatch):
     import nwnbook.pipeline.tuning as tuning
 
@@ -243,7 +274,10 @@ def test_a_grid_study_keeps_each_trials_ridge_and_evaluates_it(tmp_path):
     from nwnbook.pipeline.protocol import resolve_params
 
     out = tune(Case("nonvn", 21), trials=2, profile="smoke", results=tmp_path, ridge_search="grid")
-    assert out["study"] == "nonvn-tau21-smoke-ridgegrid-smoke" and out["ridge_search"] == "grid"
+    assert (
+        out["study"] == "nonvn-tau21-smoke-ridgegrid-h500-seeded-smoke"
+        and out["ridge_search"] == "grid"
+    )
     study = optuna.load_study(
         study_name=out["study"], storage=make_storage(None, ResultsLayout(tmp_path, "smoke"))
     )
@@ -277,7 +311,7 @@ def _interrupted_first_trial(store: str, case: Case) -> str:
     from nwnbook.pipeline.tuning import _searched, start_params, study_name
 
     prof = get_profile("smoke")
-    name = study_name(case, prof.space, prof.name)
+    name = study_name(case, prof.space, prof)
     study = optuna.create_study(
         study_name=name, storage=make_storage(store, LAYOUT), direction="maximize"
     )
@@ -336,7 +370,8 @@ def test_a_killed_worker_is_reported_and_the_rerun_completes(tmp_path):
             time.sleep(0.2)
             try:
                 study = optuna.load_study(
-                    study_name="vn-tau18-smoke-smoke", storage=make_storage(store, LAYOUT)
+                    study_name="vn-tau18-smoke-h500-seeded-smoke",
+                    storage=make_storage(store, LAYOUT),
                 )
             except KeyError:
                 continue
@@ -367,7 +402,7 @@ def test_two_processes_on_one_study_never_repeat_a_parameter_set(tmp_path):
     assert [p.wait(timeout=600) for p in procs] == [0, 0]
     store = tmp_path / "smoke" / "optuna.journal"
     study = optuna.load_study(
-        study_name="nonvn-tau18-smoke-smoke", storage=make_storage(str(store), LAYOUT)
+        study_name="nonvn-tau18-smoke-h500-seeded-smoke", storage=make_storage(str(store), LAYOUT)
     )
     finished = study.get_trials(states=(TrialState.COMPLETE, TrialState.PRUNED))
     params = [tuple(sorted(t.params.items())) for t in finished]

@@ -701,9 +701,14 @@ class _Recorder:
                 )
             nodes = np.arange(n, dtype=np.int64)
         else:
-            nodes = np.asarray(record.nodes, dtype=np.int64)
-            if nodes.ndim != 1 or (nodes.size and (nodes.min() < 0 or nodes.max() >= n)):
-                raise NwnbookError(f"Record.nodes must be node indices in [0, {n - 1}]")
+            raw = np.asarray(record.nodes)
+            integer = raw.size == 0 or np.issubdtype(raw.dtype, np.integer)
+            if raw.ndim != 1 or not integer or (raw.size and (raw.min() < 0 or raw.max() >= n)):
+                raise NwnbookError(
+                    f"Record.nodes must be a sequence of node indices (integers) in "
+                    f"[0, {n - 1}], got {record.nodes!r}"
+                )
+            nodes = raw.astype(np.int64)
         per_row = nodes.size + e * (record.conductance + record.junction_state) + 2
         check_memory(f"recording {rows:,} steps", 8.0 * rows * (per_row + sim.inputs.size))
         self.sim = sim

@@ -29,14 +29,17 @@ from ..task import Case, ExperimentConfig
 __all__ = ["ResultsLayout", "evaluation_name", "run_file"]
 
 
-def evaluation_name(case: Case, source: str) -> str:
-    """The name of a case's evaluation with hyperparameters from ``source``."""
-    return f"{case.slug}-{source}"
+def evaluation_name(case: Case, source: str, n_windows: int = 1) -> str:
+    """The name of a case's evaluation with hyperparameters from ``source``
+    (``-w<n_windows>`` appended for several windows per realisation)."""
+    return f"{case.slug}-{source}" + (f"-w{n_windows}" if n_windows > 1 else "")
 
 
 def run_file(config: ExperimentConfig) -> str:
-    """File name of a saved run: ``<method>-<series slug>-seed<network_seed>.npz``."""
-    return f"{config.method}-{config.series.slug}-seed{config.network_seed}.npz"
+    """File name of a saved run: ``<method>-<series slug>-seed<network_seed>-at<series
+    offset>.npz`` (``-at...`` only when the offset is not 0)."""
+    at = f"-at{config.series_offset}" if config.series_offset else ""
+    return f"{config.method}-{config.series.slug}-seed{config.network_seed}{at}.npz"
 
 
 @dataclass(frozen=True)
@@ -75,9 +78,9 @@ class ResultsLayout:
         """The folder of the saved runs of ``group`` (a hyperparameter source or a study)."""
         return self.base / "evaluation" / "runs" / group
 
-    def case_table(self, case: Case, source: str) -> Path:
+    def case_table(self, case: Case, source: str, n_windows: int = 1) -> Path:
         """Stem of one case's table (``.md``, ``.csv``, ``.json``)."""
-        return self.base / f"table-{evaluation_name(case, source)}"
+        return self.base / f"table-{evaluation_name(case, source, n_windows)}"
 
     @property
     def table1(self) -> Path:

@@ -9,7 +9,10 @@ paper      50      3 (0-2)         paper size              the paper's protocol
 =========  ======  ==============  ======================  =========================
 
 Tuning seeds (0-99) never overlap the exploration (100-199) or evaluation (1000+)
-seeds of :mod:`nwnbook.pipeline.runs`.
+seeds of :mod:`nwnbook.pipeline.runs`. Every profile places each realisation on its own
+seeded window of the series (:mod:`nwnbook.task.windows`) and tunes on runs that must stay
+bounded for the long horizon (``tuning_horizon`` = 500); ``window_draw="fixed"`` and
+``tuning_horizon=100`` are the paper's literal protocol.
 
 Examples
 --------
@@ -24,9 +27,10 @@ import os
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from ..errors import NwnbookError
+from ..errors import NwnbookError, check_int
 from ..model.electrodes import n_free
-from ..task import Case, ExperimentConfig, preset
+from ..task import Case, ExperimentConfig, preset, window_offsets
+from ..task.windows import WINDOW_DRAWS
 
 __all__ = [
     "PROFILES",
@@ -62,6 +66,16 @@ class Profile:
         Cap on the training length (smoke runs only).
     ridge_search : {"tpe", "grid"}
         How studies search the ridge ``lambda`` (:data:`nwnbook.pipeline.tuning.RIDGE_SEARCHES`).
+    window_draw : {"seeded", "fixed"}
+        Where runs lie on the series (:data:`nwnbook.task.windows.WINDOW_DRAWS`): a seeded
+        offset per realisation, or the paper's one window for all.
+    n_windows : int
+        Windows per evaluation realisation (each a full run on the same network,
+        electrodes and input weights); tuning uses one per realisation.
+    tuning_horizon : int
+        Closed-loop steps of a tuning run (>= the score window, 100). A run that diverges
+        within them scores accuracy -1, so 500 rewards staying bounded over the long
+        horizon; 100 is the paper's objective read literally (T = 100 only).
     """
 
     name: str
@@ -73,6 +87,30 @@ class Profile:
     space: str
     max_t_train: int | None = None
     ridge_search: str = "tpe"
+    window_draw: str = "seeded"
+    n_windows: int = 1
+    tuning_horizon: int = 500
+
+    def __post_init__(self) -> None:
+        if self.window_draw not in WINDOW_DRAWS:
+            raise NwnbookError(
+                f"window_draw must be one of {', '.join(WINDOW_DRAWS)}; got {self.window_draw!r}"
+            )
+        window_offsets(0, self.n_windows, self.window_draw)  # validates the pair
+        check_int("tuning_horizon (>= the score window, 100)", self.tuning_horizon, low=100)
+
+    def literal(self) -> Profile:
+        """This budget with the paper's protocol read literally: one fixed window for
+        every realisation, tuning scored over T = 100 only; named ``<name>-literal``,
+        so that its studies and results live in their own folder."""
+        return replace(self, name=f"{self.name}-literal", window_draw="fixed", tuning_horizon=100)
+
+    @property
+    def objective_tag(self) -> str:
+        """What the tuning objective depends on beyond the profile's budget, e.g.
+        ``h500-seeded`` (part of every study's name, so that studies scored differently
+        never share trials)."""
+        return f"h{self.tuning_horizon}-{self.window_draw}"
 
     @property
     def tuning_seeds(self) -> tuple[int, ...]:
@@ -105,6 +143,26 @@ class Profile:
             changes["washout"] = min(cfg.washout, 50)
         return replace(cfg, **{**changes, **(params or {})})
 
+    def realisations(
+        self,
+        case: Case,
+        seeds,
+        params: dict | None = None,
+        horizon: int = 500,
+        base: str = "default",
+        n_windows: int = 1,
+    ) -> list[ExperimentConfig]:
+        """The runs of ``case`` on realisations ``seeds``: :meth:`configure`, then each
+        seed's network, electrodes and weights and, ``n_windows`` times per seed, a
+        window of the series (:func:`nwnbook.task.windows.window_offsets` with the
+        profile's ``window_draw``). Seed-major order."""
+        cfg = self.configure(case, params, horizon, base)
+        return [
+            replace(cfg.with_seed(s), series_offset=offset)
+            for s in seeds
+            for offset in window_offsets(s, n_windows, self.window_draw)
+        ]
+
 
 PROFILES = {
     "smoke": Profile(
@@ -132,8 +190,11 @@ PROFILES = {
 }
 
 
-def get_profile(name: str) -> Profile:
-    """The profile called ``name``; a clear error for an unknown one."""
+def get_profile(name: str | Profile) -> Profile:
+    """The profile called ``name`` (a clear error for an unknown one); a
+    :class:`Profile` is returned as it is."""
+    if isinstance(name, Profile):
+        return name
     if name not in PROFILES:
         raise NwnbookError(f"profile must be one of {', '.join(PROFILES)}; got {name!r}")
     return PROFILES[name]

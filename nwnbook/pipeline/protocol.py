@@ -29,7 +29,7 @@ from pathlib import Path
 from ..errors import NwnbookError
 from ..task import CASES, Case, ExperimentConfig
 from .layout import ResultsLayout, evaluation_name
-from .profiles import get_profile
+from .profiles import Profile, get_profile
 from .provenance import cpu_clock, provenance
 from .records import Evaluation, Summary
 from .runs import EVALUATION_SEEDS, run_many
@@ -50,7 +50,7 @@ SOURCES = ("best", "default", "paper")
 
 def resolve_params(
     case: Case,
-    profile: str,
+    profile: str | Profile,
     source: str = "best",
     storage: str | None = None,
     study: str | None = None,
@@ -81,7 +81,7 @@ def resolve_params(
     prof = get_profile(profile)
     layout = ResultsLayout(results, prof.name)
     ridge_search = ridge_search or prof.ridge_search
-    name = study or study_name(case, space or prof.space, prof.name, ridge_search)
+    name = study or study_name(case, space or prof.space, prof, ridge_search)
     storage = storage or str(layout.journal)
     try:
         st = optuna.load_study(study_name=name, storage=make_storage(storage, layout))
@@ -152,7 +152,7 @@ def run_cached(
         params=params or {},
         base_preset=base,
         profile=layout.profile,
-        seeds=[c.network_seed for c in configs],
+        seeds=list(dict.fromkeys(c.network_seed for c in configs)),
         records=records,
         summary=Summary.of(records),
         provenance=provenance(
@@ -169,7 +169,7 @@ def run_cached(
 
 def evaluate(
     case: Case,
-    profile: str = "quick",
+    profile: str | Profile = "quick",
     source: str = "best",
     storage: str | None = None,
     study: str | None = None,
@@ -180,7 +180,8 @@ def evaluate(
     force: bool = False,
     ridge_search: str | None = None,
 ) -> Evaluation:
-    """Evaluate one case on the profile's fresh evaluation realisations (T = 500 runs).
+    """Evaluate one case on the profile's fresh evaluation realisations (T = 500 runs),
+    each on ``n_windows`` seeded windows of the series (the profile's ``window_draw``).
 
     Writes ``evaluation/<case>-<source>.json`` under the profile's results and each
     run's trajectories under ``runs/<source>/`` (:class:`ResultsLayout`); a file with the
@@ -191,9 +192,9 @@ def evaluate(
         case, profile, source, storage, study, space, results, ridge_search
     )
     seeds = EVALUATION_SEEDS[: prof.n_eval_seeds]
-    configs = [prof.configure(case, params, horizon=500, base=base).with_seed(s) for s in seeds]
+    configs = prof.realisations(case, seeds, params, 500, base, n_windows=prof.n_windows)
     return run_cached(
-        evaluation_name(case, source),
+        evaluation_name(case, source, prof.n_windows),
         case,
         configs,
         ResultsLayout(results, prof.name),
@@ -208,11 +209,12 @@ def evaluate(
 
 
 def load_evaluation(
-    case: Case, profile: str, source: str = "best", results: str | Path = "results"
+    case: Case, profile: str | Profile, source: str = "best", results: str | Path = "results"
 ) -> Evaluation:
     """Read an evaluation written by :func:`evaluate` (a clear error when it is missing)."""
-    path = ResultsLayout(results, get_profile(profile).name).evaluation(
-        evaluation_name(case, source)
+    prof = get_profile(profile)
+    path = ResultsLayout(results, prof.name).evaluation(
+        evaluation_name(case, source, prof.n_windows)
     )
     if not path.exists():
         tau = f" --tau {case.tau}" if case.tau is not None else ""
@@ -224,7 +226,7 @@ def load_evaluation(
 
 
 def reproduce(
-    profile: str = "quick",
+    profile: str | Profile = "quick",
     workers: int | None = None,
     storage: str | None = None,
     results: str | Path = "results",
@@ -241,8 +243,10 @@ def reproduce(
 
     Parameters
     ----------
-    profile : str
-        ``smoke``, ``quick`` or ``paper`` (:mod:`nwnbook.pipeline.profiles`).
+    profile : str or Profile
+        ``smoke``, ``quick`` or ``paper`` (:mod:`nwnbook.pipeline.profiles`), or a
+        :class:`~nwnbook.pipeline.profiles.Profile` of one's own (e.g. the paper's
+        literal protocol: ``window_draw="fixed"``, ``tuning_horizon=100``).
     workers : int, optional
         Local processes for tuning and evaluation (default: all CPUs).
     storage : str, optional
@@ -270,7 +274,7 @@ def reproduce(
             t0, c0 = time.perf_counter(), cpu_clock()
             summary = tune(
                 case,
-                profile=prof.name,
+                profile=prof,
                 storage=storage,
                 workers=n,
                 results=results,
@@ -292,7 +296,7 @@ def reproduce(
             t0, c0 = time.perf_counter(), cpu_clock()
             ev = evaluate(
                 case,
-                prof.name,
+                prof,
                 source,
                 storage=storage,
                 workers=n,
@@ -312,6 +316,11 @@ def reproduce(
             )
     meta = {
         "profile": prof.name,
+        "protocol": {
+            "window_draw": prof.window_draw,
+            "n_windows": prof.n_windows,
+            "tuning_horizon": prof.tuning_horizon,
+        },
         "workers": n,
         "sources": list(sources),
         "ridge_search": ridge_search or prof.ridge_search,

@@ -1,7 +1,8 @@
 """Tables of evaluations: flat rows, Markdown in the paper's format, CSV and JSON files.
 
-Table 1 (train and autonomous accuracy and NRMSE over the score window, mean ± s.d.,
-the paper's autonomous accuracy beside ours) and the long-horizon table (NRMSE and JS
+Table 1 (train and autonomous accuracy and NRMSE over the score window, mean ± s.d. over
+every run, realisations and their windows, the worst run, the paper's autonomous
+accuracy beside ours) and the long-horizon table (NRMSE and JS
 distance over the long window beside the paper's, the JS of two unrelated true windows,
 the floors, the valid prediction time).
 
@@ -56,6 +57,7 @@ def table_rows(evaluations: list[Evaluation]) -> list[dict]:
             "method": ev.case.method,
             "source": ev.source,
             "n": s.n,
+            "windows_per_realisation": s.n // max(len(ev.seeds), 1),
             "diverged": s.diverged,
             "score_window": cfg.score_window,
             "long_window": cfg.long_window,
@@ -64,6 +66,7 @@ def table_rows(evaluations: list[Evaluation]) -> list[dict]:
             if key in s:
                 row[f"{key}_mean"] = s[key].mean
                 row[f"{key}_sd"] = s[key].sd
+        row[f"{metric_key('accuracy', cfg.score_window)}_worst"] = s.score.min
         kept = s.score_non_diverged
         row[f"{metric_key('accuracy', cfg.score_window)}_non_diverged_mean"] = (
             kept.mean if kept else math.nan
@@ -97,7 +100,8 @@ def table_markdown(rows: list[dict], which: str = "both") -> str:
         label = METHOD_LABEL[r["method"]]
         lines.append(
             f"| {case} | {label} | {r['source']} | {_pm(r, 'train_accuracy')} "
-            f"| {_pm(r, acc)} | {_pm(r, metric_key('accuracy_series', s))} "
+            f"| {_pm(r, acc)} | {r[acc + '_worst']:.4f} "
+            f"| {_pm(r, metric_key('accuracy_series', s))} "
             f"| {_pm(r, 'train_nrmse')} | {_pm(r, nr)} "
             f"| {_pm(r, 'paper_' + acc)} | {r['diverged']}/{r['n']} |"
         )
@@ -112,10 +116,10 @@ def table_markdown(rows: list[dict], which: str = "both") -> str:
         )
     s, w = (rows[0]["score_window"], rows[0]["long_window"]) if rows else (100, 500)
     head = (
-        "| τ | method | params | train accuracy | autonomous accuracy "
+        "| τ | method | params | train accuracy | autonomous accuracy | worst run "
         "| autonomous accuracy, series range | train NRMSE "
         "| autonomous NRMSE | paper autonomous accuracy | diverged |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n"
     )
     head2 = (
         f"| τ | method | params | NRMSE T={w} | NRMSE T={w}, series range | paper "
@@ -163,7 +167,7 @@ def write_tables(evaluations: list[Evaluation], stem: str | Path, meta: dict | N
     write_table(rows, stem, provenance=info)
     seeds = sorted({s for ev in evaluations for s in ev.seeds})
     text = (
-        "# Table 1 recomputed (mean ± s.d. over realisations)\n\n"
+        "# Table 1 recomputed (mean ± s.d. over runs: realisations and their windows)\n\n"
         f"Accuracy = 1 − NRMSE over the first {rows[0]['score_window'] if rows else 100} "
         f"closed-loop steps; evaluation seeds {seeds}; "
         "a diverged run scores NRMSE 2 (accuracy −1) and JS √ln2.\n\n"

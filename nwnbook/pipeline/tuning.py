@@ -2,9 +2,11 @@
 
 One seeded TPE study per case (method and series). The objective of a trial is the mean
 closed-loop accuracy over the score window (T = 100) on the profile's *tuning*
-realisations (:data:`nwnbook.pipeline.profiles.TUNING_SEEDS`, never evaluated on); a
-diverged run counts as
-accuracy -1, so the trial still completes. The first trial of a new study is the
+realisations (:data:`nwnbook.pipeline.profiles.TUNING_SEEDS`, never evaluated on), each
+on its own window of the series (the profile's ``window_draw``); a run that diverges
+within the profile's ``tuning_horizon`` (500 closed-loop steps: it must stay bounded
+over the long horizon too; 100 reads the paper literally) counts as accuracy -1, so the
+trial still completes (:func:`run_score`). The first trial of a new study is the
 project defaults clipped into the space (:func:`start_params`); TPE takes over after
 it. A median pruner (after :data:`PRUNE_STARTUP` trials) stops a trial after one or two
 realisations when its running mean is below the median of earlier trials at that point;
@@ -51,7 +53,7 @@ import numpy as np
 
 from ..errors import NwnbookError, check_int
 from ..task import Case, metric_key
-from ..task.experiment import METHODS, run_ridges
+from ..task.experiment import METHODS, NRMSE_DIVERGED, ExperimentResult, run_ridges
 from .layout import ResultsLayout
 from .profiles import Profile, get_profile
 from .provenance import cpu_clock
@@ -64,6 +66,7 @@ __all__ = [
     "make_storage",
     "objective",
     "recover_study",
+    "run_score",
     "sampler_seed",
     "start_params",
     "start_sampler",
@@ -183,11 +186,12 @@ def ridge_grid(case: Case, profile: Profile, space: str) -> list[float]:
     return sorted(grid)
 
 
-def study_name(case: Case, space: str, profile: str, ridge_search: str = "tpe") -> str:
-    """Default study name, e.g. ``vn-tau18-wide-quick`` (``...-wide-ridgegrid-quick``
-    when the ridge is searched inside each trial)."""
+def study_name(case: Case, space: str, profile: Profile, ridge_search: str = "tpe") -> str:
+    """Default study name, e.g. ``vn-tau18-wide-h500-seeded-quick``: case, space,
+    ``-ridgegrid`` when the ridge is searched inside each trial, the profile's
+    :attr:`~nwnbook.pipeline.profiles.Profile.objective_tag` and its name."""
     inner = "-ridgegrid" if _check_ridge_search(ridge_search) == "grid" else ""
-    return f"{case.slug}-{space}{inner}-{profile}"
+    return f"{case.slug}-{space}{inner}-{profile.objective_tag}-{profile.name}"
 
 
 def make_storage(storage: str | None, layout: ResultsLayout):
@@ -241,7 +245,7 @@ def objective(
     trial=None,
     ridges: list[float] | None = None,
 ) -> tuple[float, dict]:
-    """Mean accuracy over the score window of ``params`` on the profile's tuning realisations.
+    """Mean :func:`run_score` of ``params`` on the profile's tuning realisations.
 
     With ``ridges``, each realisation is simulated once and scored for every ``lambda``
     (:func:`nwnbook.task.experiment.run_ridges`); the value is the best mean over the
@@ -252,12 +256,10 @@ def objective(
     """
     import optuna
 
-    config = profile.configure(case, params, horizon=100)
-    key = metric_key("accuracy", config.score_window)
-    grid = ridges if ridges is not None else [config.ridge]
+    runs = profile.realisations(case, profile.tuning_seeds, params, profile.tuning_horizon)
+    grid = ridges if ridges is not None else [runs[0].ridge]
     accs: list[list[float]] = []  # [realisation][ridge]
     diverged: list[list[bool]] = []
-    seeds = profile.tuning_seeds
 
     def best() -> tuple[int, float]:
         means = np.mean(accs, axis=0)
@@ -274,19 +276,28 @@ def objective(
             out["ridge_scores"] = [float(v) for v in np.mean(accs, axis=0)]
         return out
 
-    for i, seed in enumerate(seeds):
-        results = run_ridges(config.with_seed(seed), grid)
-        accs.append([r.metrics[key] for r in results])
+    for i, config in enumerate(runs):
+        results = run_ridges(config, grid)
+        accs.append([run_score(r) for r in results])
         diverged.append([bool(r.metrics["diverged"]) for r in results])
-        if trial is not None and i < len(seeds) - 1:
+        if trial is not None and i < len(runs) - 1:
             k, value = best()
             trial.report(value, step=i)
             if trial.should_prune():
                 for name, v in info(k).items():
                     trial.set_user_attr(name, v)
-                raise optuna.TrialPruned(f"pruned after {i + 1} of {len(seeds)} realisations")
+                raise optuna.TrialPruned(f"pruned after {i + 1} of {len(runs)} realisations")
     k, value = best()
     return value, info(k)
+
+
+def run_score(result: ExperimentResult) -> float:
+    """A tuning run's score: accuracy over the score window, or ``1 - NRMSE_DIVERGED``
+    (-1) when the run diverged anywhere in its horizon (the profile's ``tuning_horizon``),
+    even after the score window."""
+    if result.metrics["diverged"]:
+        return 1.0 - NRMSE_DIVERGED
+    return float(result.metrics[metric_key("accuracy", result.config.score_window)])
 
 
 HEARTBEAT_S = 30
@@ -339,7 +350,7 @@ class _StudyWork:
     case: Case
     trials: int
     quota: int
-    profile: str
+    profile: Profile
     storage: str
     name: str
     space: str
@@ -491,7 +502,7 @@ def recover_study(study, start: dict) -> dict:
 def tune(
     case: Case,
     trials: int | None = None,
-    profile: str = "quick",
+    profile: str | Profile = "quick",
     storage: str | None = None,
     name: str | None = None,
     space: str | None = None,
@@ -510,8 +521,9 @@ def tune(
         Method and series.
     trials : int, optional
         Finished trials wanted; default the profile's.
-    profile : str
-        ``smoke``, ``quick`` or ``paper`` (:mod:`nwnbook.pipeline.profiles`).
+    profile : str or Profile
+        ``smoke``, ``quick`` or ``paper`` (:mod:`nwnbook.pipeline.profiles`), or a
+        :class:`~nwnbook.pipeline.profiles.Profile` of one's own.
     storage : str, optional
         Optuna storage URL or journal file; default the profile's journal
         (:attr:`~nwnbook.pipeline.layout.ResultsLayout.journal`).
@@ -554,7 +566,7 @@ def tune(
     _space(space, case.method)  # validate before any storage is touched
     trials = check_int("trials", prof.trials if trials is None else trials, low=1)
     check_int("workers", workers, low=1)
-    name = name or study_name(case, space, prof.name, ridge_search)
+    name = name or study_name(case, space, prof, ridge_search)
     if storage is None:  # workers get the concrete journal path, whatever their cwd
         storage = str(layout.journal)
     store = make_storage(storage, layout)
@@ -576,7 +588,7 @@ def tune(
             case=case,
             trials=trials,
             quota=q,
-            profile=prof.name,
+            profile=prof,
             storage=storage,
             name=name,
             space=space,

@@ -7,7 +7,8 @@ Data flow of one run (:func:`~nwnbook.task.experiment.run_experiment`): a series
 voltages become features and a ridge readout with a skip connection
 (:mod:`~nwnbook.task.readout`, Eq. 3-4) predicts, first teacher-forced and then in
 closed loop, and the prediction is scored (:mod:`~nwnbook.task.metrics`, Eq. 5). The
-paper's cases, presets and reported numbers live in :mod:`~nwnbook.task.paper`.
+paper's cases, presets and reported numbers live in :mod:`~nwnbook.task.paper`; where
+each run lies on the series, in :mod:`~nwnbook.task.windows`.
 
 Nothing here imports Optuna or matplotlib.
 """
@@ -17,9 +18,11 @@ from .mackey_glass import MackeyGlass, mackey_glass
 from .metrics import metric_key
 from .paper import CASES, Case, preset
 from .series import SeriesSource, series_from_dict
+from .windows import WINDOW_DRAWS, window_offsets
 
 __all__ = [
     "CASES",
+    "WINDOW_DRAWS",
     "Case",
     "ExperimentConfig",
     "ExperimentResult",
@@ -30,4 +33,5 @@ __all__ = [
     "preset",
     "run_experiment",
     "series_from_dict",
+    "window_offsets",
 ]

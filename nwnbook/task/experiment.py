@@ -112,6 +112,11 @@ class ExperimentConfig:
         See :mod:`nwnbook.task.inputs`.
     washout : int
         Reservoir washout (input values) before training; not stated in the paper.
+    series_offset : int
+        Input steps of the series skipped before the washout starts: where on the
+        attractor the run (washout, training, autonomous window) lies. 0 is the
+        paper's single fixed window; :func:`nwnbook.task.windows.window_offset` draws
+        one per realisation and window.
     horizon : int
         Autonomous steps (>= ``long_window`` for the long-horizon metrics).
     score_window, long_window : int
@@ -144,6 +149,7 @@ class ExperimentConfig:
     scheme: str = "weighted"
     normalisation: str = "centred"
     washout: int = 200
+    series_offset: int = 0
     horizon: int = 500
     score_window: int = 100
     long_window: int = 500
@@ -166,6 +172,7 @@ class ExperimentConfig:
             "n_virtual": 1,
             "n_readout": 1,
             "washout": 0,
+            "series_offset": 0,
             "score_window": 2,
             "n_nodes": 10,
             "n_inputs": 1,
@@ -328,7 +335,8 @@ def _drive(c: ExperimentConfig, network: NanowireNetwork | None) -> _Drive:
         InputScheme(c.scheme, c.alpha, c.normalisation), c.n_inputs, c.weight_seed
     )
     m_total = c.washout + c.t_train + 1
-    y = c.series.generate(m_total + c.horizon + _CALIBRATION_OFFSET + c.horizon)
+    length = m_total + c.horizon + _CALIBRATION_OFFSET + c.horizon
+    y = c.series.generate(c.series_offset + length)[c.series_offset :]
     for part, values in (("training", y[:m_total]), ("score", y[m_total:][: c.score_window])):
         if np.ptp(values) == 0:  # found before anything is simulated
             raise NwnbookError(
