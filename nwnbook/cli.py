@@ -293,6 +293,24 @@ def _cmd_reproduce(args) -> int:
     return 0
 
 
+def _cmd_departures(args) -> int:
+    from .pipeline.departures import FACTORS, effect_rows, factor_study, get_factor, write_effects
+    from .pipeline.layout import ResultsLayout
+
+    prof = _profile(args)
+    layout = ResultsLayout(args.results, prof.name)
+    factors = [get_factor(name) for name in args.factor] if args.factor else FACTORS
+    rows = []
+    for factor in factors:
+        levels = factor_study(prof, layout, factor, args.workers, progress=not args.quiet)
+        rows += effect_rows(factor, levels)
+    path = write_effects(
+        rows, layout.departures, {"profile": prof.name, "factors": [f.name for f in factors]}
+    )
+    print(path.read_text())
+    return 0
+
+
 def _protocol_args(p: argparse.ArgumentParser, workers_default: int | None = None) -> None:
     p.add_argument("--profile", default="quick", help="smoke, quick or paper (default quick)")
     p.add_argument(
@@ -436,6 +454,18 @@ def build_parser() -> argparse.ArgumentParser:
     )
     _protocol_args(p)
     p.set_defaults(func=_cmd_reproduce)
+
+    p = sub.add_parser(
+        "departures",
+        help="factor studies of the departures from the paper, on exploration realisations",
+    )
+    p.add_argument(
+        "--factor",
+        nargs="+",
+        help="factors to run (default: all of nwnbook.pipeline.departures.FACTORS)",
+    )
+    _protocol_args(p)
+    p.set_defaults(func=_cmd_departures)
 
     p = sub.add_parser("bench", help="simulator speed against the dense MNA reference")
     p.add_argument(

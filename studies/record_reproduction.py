@@ -34,7 +34,7 @@ def relative(path: str | Path) -> str:
 def simulated_steps(config) -> int:
     """Simulated steps of one run: teacher-forced inputs and the closed loop, each held
     for ``substeps`` steps (a run stopped by divergence takes fewer)."""
-    return (config.washout + config.t_train + 1 + config.horizon) * config.substeps
+    return (config.teacher_inputs + config.horizon) * config.substeps
 
 
 def case_record(case, profile, layout: ResultsLayout, storage) -> dict:

@@ -115,6 +115,16 @@ def test_a_series_offset_moves_the_whole_run_along_the_series(nonvn_run):
     assert not np.array_equal(moved.y_true, nonvn_run.y_true)
 
 
+def test_a_washout_inside_t_train_shortens_the_fit_not_the_drive(nonvn_run):
+    c = replace(nonvn_run.config, washout_in_train=True)
+    inside = run_experiment(c)
+    assert inside.y_train_true.size == c.t_train - c.washout
+    # The teacher-forced drive ends washout inputs earlier on the series.
+    y = c.series.generate(c.t_train + 1 + c.horizon)
+    np.testing.assert_array_equal(inside.y_true, y[c.t_train + 1 :])
+    np.testing.assert_array_equal(inside.y_train_true, y[c.washout + 1 : c.t_train + 1])
+
+
 def test_a_nonvn_readout_can_use_a_seeded_subset_of_the_free_nodes():
     cfg = ExperimentConfig("nonvn", 18, nonvn_nodes=12, **SMALL)
     r = run_experiment(cfg)
@@ -163,6 +173,7 @@ def test_paper_presets_carry_the_papers_hyperparameters():
         ({"nonvn_nodes": 0}, "nonvn_nodes"),
         ({"nonvn_nodes": 475}, "nonvn_nodes"),
         ({"series_offset": -1}, "series_offset"),
+        ({"washout_in_train": True, "t_train": 205}, "t_train"),
     ],
 )
 def test_bad_configurations_are_refused_by_name(kwargs, message):

@@ -11,14 +11,12 @@ book reads them back instead of simulating again.
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 from ..task import Case
 from .layout import ResultsLayout
 from .profiles import Profile
-from .protocol import run_cached
 from .records import Evaluation
 from .runs import EVALUATION_SEEDS
+from .sweeps import sweep
 
 __all__ = ["NONVN_18", "network_size", "readout_subsets", "study_sizes"]
 
@@ -33,33 +31,6 @@ def study_sizes(profile: Profile) -> dict[str, tuple]:
     return {"nodes": (250, 500, 1000), "readout": (25, 50, 100, 200, None)}
 
 
-def _study(
-    profile: Profile,
-    layout: ResultsLayout,
-    case: Case,
-    field: str,
-    values: tuple,
-    workers: int | None,
-    progress: bool,
-) -> dict:
-    base = profile.configure(case, horizon=500)
-    seeds = EVALUATION_SEEDS[: profile.n_eval_seeds]
-    out = {}
-    for value in values:
-        configs = [replace(base, **{field: value}).with_seed(s) for s in seeds]
-        name = f"beyond-{case.slug}-{field}-{value if value is not None else 'all'}"
-        out[value] = run_cached(
-            name,
-            case,
-            configs,
-            layout,
-            source=f"beyond-{field}",
-            workers=workers,
-            progress=progress,
-        )
-    return out
-
-
 def network_size(
     profile: Profile,
     layout: ResultsLayout,
@@ -68,7 +39,7 @@ def network_size(
     progress: bool = False,
 ) -> dict[int, Evaluation]:
     """Evaluations of ``case`` (defaults) at each network size of :func:`study_sizes`."""
-    return _study(
+    return _beyond(
         profile, layout, case, "n_nodes", study_sizes(profile)["nodes"], workers, progress
     )
 
@@ -81,6 +52,12 @@ def readout_subsets(
     progress: bool = False,
 ) -> dict[int | None, Evaluation]:
     """Evaluations of ``case`` (defaults) with each readout-subset size of :func:`study_sizes`."""
-    return _study(
-        profile, layout, case, "nonvn_nodes", study_sizes(profile)["readout"], workers, progress
+    sizes = study_sizes(profile)["readout"]
+    return _beyond(profile, layout, case, "nonvn_nodes", sizes, workers, progress)
+
+
+def _beyond(profile, layout, case, field, values, workers, progress) -> dict:
+    seeds = EVALUATION_SEEDS[: profile.n_eval_seeds]
+    return sweep(
+        profile, layout, case, field, values, seeds, "beyond", workers=workers, progress=progress
     )

@@ -88,6 +88,11 @@ class ResultsLayout:
         return self.base / "table1"
 
     @property
+    def departures(self) -> Path:
+        """Stem of the factor studies' effect table (``.md``, ``.csv``, ``.json``)."""
+        return self.base / "departures"
+
+    @property
     def reproduce_log(self) -> Path:
         """The cost and history of ``nwnbook reproduce``."""
         return self.base / "reproduce.json"

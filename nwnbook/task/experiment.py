@@ -9,10 +9,11 @@ Data flow (paper sections 2.2–2.5)::
                  ^                                            |
                  +------------- closed loop: u = y_hat -------+
 
-Indexing: the teacher-forced inputs are ``u_0 .. u_{M-1}`` (``M = washout + t_train + 1``);
-the features ``r_m`` of input ``m`` predict ``u_{m+1} = W r_m + u_m``. The first
-``washout`` inputs only settle the reservoir; the ``t_train`` pairs after them train the
-readout. The prediction made from the last teacher-forced input is the first autonomous
+Indexing: the teacher-forced inputs are ``u_0 .. u_{M-1}`` (``M = washout + t_train + 1``,
+or ``t_train + 1`` with ``washout_in_train``); the features ``r_m`` of input ``m`` predict
+``u_{m+1} = W r_m + u_m``. The first ``washout`` inputs only settle the reservoir; the
+pairs after them (``t_train``, or ``t_train - washout`` with ``washout_in_train``) train
+the readout. The prediction made from the last teacher-forced input is the first autonomous
 value (``y_true[0] = y_M``); after it every input is the previous prediction, with no
 access to the true signal. Metrics are computed in the units of the raw series
 (NRMSE is invariant to the affine normalisation).
@@ -112,6 +113,10 @@ class ExperimentConfig:
         See :mod:`nwnbook.task.inputs`.
     washout : int
         Reservoir washout (input values) before training; not stated in the paper.
+    washout_in_train : bool
+        ``False`` (default): the washout comes before the ``t_train`` training pairs.
+        ``True``: it is the first part of ``t_train`` (``t_train - washout`` pairs are
+        fitted), as when a training length counts every teacher-forced input.
     series_offset : int
         Input steps of the series skipped before the washout starts: where on the
         attractor the run (washout, training, autonomous window) lies. 0 is the
@@ -149,6 +154,7 @@ class ExperimentConfig:
     scheme: str = "weighted"
     normalisation: str = "centred"
     washout: int = 200
+    washout_in_train: bool = False
     series_offset: int = 0
     horizon: int = 500
     score_window: int = 100
@@ -196,16 +202,27 @@ class ExperimentConfig:
             check_int(f"nonvn_nodes (None or {limit})", self.nonvn_nodes, 1, free)
         if self.method == "vn":
             check_int(f"n_readout ({limit})", self.n_readout, 1, free)
-        steps = (self.washout + self.t_train + 1 + self.horizon) * self.substeps
+        if self.washout_in_train:
+            check_int(
+                "t_train (>= washout + 10 with washout_in_train)",
+                self.t_train,
+                low=self.washout + 10,
+            )
+        steps = (self.teacher_inputs + self.horizon) * self.substeps
         readout = self.n_readout if self.method == "vn" else (self.nonvn_nodes or free)
         features = readout * self.substeps
         size = "n_readout x n_virtual" if self.method == "vn" else "nonvn_nodes or free nodes"
         check_memory(
-            f"a run on n_nodes={self.n_nodes:,} with {steps:,} simulated steps ((washout + "
-            f"t_train + 1 + horizon) x substeps) and {features:,} features ({size})",
+            f"a run on n_nodes={self.n_nodes:,} with {steps:,} simulated steps ((teacher-"
+            f"forced inputs + horizon) x substeps) and {features:,} features ({size})",
             8.0 * (steps * readout + self.t_train * features + min(features, self.t_train) ** 2)
             + 2 * BYTES_PER_WIRE * self.n_nodes,
         )
+
+    @property
+    def teacher_inputs(self) -> int:
+        """Teacher-forced inputs ``M``: washout, training pairs and one more."""
+        return self.t_train + 1 + (0 if self.washout_in_train else self.washout)
 
     @property
     def substeps(self) -> int:
@@ -255,8 +272,9 @@ class ExperimentResult:
         :func:`nwnbook.task.metrics.metric_key` with the config's windows).
     y_true, y_pred : numpy.ndarray, shape (horizon,)
         The autonomous window, from the first closed-loop value.
-    y_train_true, y_train_pred : numpy.ndarray, shape (t_train,)
-        Teacher-forced one-step predictions.
+    y_train_true, y_train_pred : numpy.ndarray, shape (n_pairs,)
+        Teacher-forced one-step predictions of the fitted pairs (``t_train``, or
+        ``t_train - washout`` with ``washout_in_train``).
     info : dict
         Electrodes, readout nodes, network summary, solver statistics, wall time.
     """
@@ -334,7 +352,7 @@ def _drive(c: ExperimentConfig, network: NanowireNetwork | None) -> _Drive:
     imap = make_input_map(
         InputScheme(c.scheme, c.alpha, c.normalisation), c.n_inputs, c.weight_seed
     )
-    m_total = c.washout + c.t_train + 1
+    m_total = c.teacher_inputs
     length = m_total + c.horizon + _CALIBRATION_OFFSET + c.horizon
     y = c.series.generate(c.series_offset + length)[c.series_offset :]
     for part, values in (("training", y[:m_total]), ("score", y[m_total:][: c.score_window])):

@@ -1,0 +1,109 @@
+"""One factor at a time: a case's runs at each value of one configuration field.
+
+A sweep is a set of evaluations (:func:`nwnbook.pipeline.protocol.run_cached`), one per
+value, on the same realisations and the same windows of the series
+(:meth:`~nwnbook.pipeline.profiles.Profile.realisations`), so that two values can be
+compared run by run (:func:`paired_effect`). Evaluations are named
+``<prefix>-<case>-<field>-<value>`` (``<prefix>-<case>-defaults`` for the default value,
+shared by every sweep of the case) and kept under the profile's results, so a rebuild
+reads them back. The studies beyond the paper (:mod:`nwnbook.pipeline.beyond`) and
+the factor studies of the departures (:mod:`nwnbook.pipeline.departures`) are sweeps.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from ..errors import NwnbookError
+from ..task import Case
+from .layout import ResultsLayout
+from .profiles import Profile
+from .protocol import run_cached
+from .records import Evaluation, Stat
+
+__all__ = ["paired_effect", "sweep"]
+
+
+def _slug(value) -> str:
+    return "all" if value is None else str(value).lower()
+
+
+def sweep(
+    profile: Profile,
+    layout: ResultsLayout,
+    case: Case,
+    field: str,
+    values: Sequence,
+    seeds: Sequence[int],
+    prefix: str,
+    n_windows: int = 1,
+    base: dict | None = None,
+    workers: int | None = None,
+    progress: bool = False,
+) -> dict:
+    """Evaluations of ``case`` at each value of ``field`` (the profile's defaults otherwise).
+
+    Parameters
+    ----------
+    profile, layout
+        The budget and where the results go.
+    case : Case
+    field : str
+        A field of :class:`~nwnbook.task.experiment.ExperimentConfig`.
+    values : sequence
+        Its values (``None`` where the field allows it).
+    seeds : sequence of int
+        The realisations (exploration seeds for a choice, evaluation seeds for a report).
+    prefix : str
+        First part of the evaluation names and the runs folder.
+    n_windows : int
+        Windows of the series per realisation.
+    base : dict, optional
+        Other fields held at a value of their own in every run of the sweep.
+
+    Returns
+    -------
+    dict
+        ``{value: Evaluation}`` in the order of ``values``.
+    """
+    out = {}
+    default = getattr(profile.configure(case, base), field)
+    for value in values:
+        params = {**(base or {}), field: value}
+        configs = profile.realisations(case, seeds, params, 500, n_windows=n_windows)
+        # The default value's runs are one evaluation, whichever sweep asks for them.
+        what = "defaults" if value == default and not base else f"{field}-{_slug(value)}"
+        out[value] = run_cached(
+            f"{prefix}-{case.slug}-{what}",
+            case,
+            configs,
+            layout,
+            source=f"{prefix}-{field}",
+            params=params,
+            workers=workers,
+            progress=progress,
+        )
+    return out
+
+
+def paired_effect(reference: Evaluation, other: Evaluation, metric: str) -> Stat:
+    """Statistics of ``other - reference`` for ``metric``, run by run.
+
+    The two evaluations must hold the same realisations and windows in the same order
+    (as two values of one :func:`sweep` do); pairing removes the spread that both share
+    (network, electrodes, window), so the s.d. of the differences measures the factor.
+    """
+    pairs = list(zip(reference.records, other.records, strict=False))
+    same = len(reference.records) == len(other.records) and all(
+        (a.config.network_seed, a.config.series_offset)
+        == (b.config.network_seed, b.config.series_offset)
+        for a, b in pairs
+    )
+    if not same:
+        raise NwnbookError(
+            f"evaluations {reference.name!r} and {other.name!r} do not hold the same "
+            "realisations and windows, so their runs cannot be paired"
+        )
+    return Stat.of(np.array([b.metrics[metric] - a.metrics[metric] for a, b in pairs]))
