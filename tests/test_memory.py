@@ -6,7 +6,12 @@ import numpy as np
 import pytest
 
 from nwnbook.model import Record, Simulator, choose_electrodes, paper_network
-from nwnbook.task.memory import decay_after_drive, mackey_glass_drive
+from nwnbook.task.memory import (
+    conductance_decay_bound,
+    decay_after_drive,
+    mackey_glass_drive,
+    state_decay_times,
+)
 
 
 @pytest.fixture(scope="module")
@@ -48,3 +53,65 @@ def test_a_bad_relaxation_length_is_refused_by_name(decay):
     net, inputs, ground, _ = decay
     with pytest.raises(ValueError, match="off_s"):
         decay_after_drive(net, inputs, ground, np.zeros((10, 4)), 0.05, shown=5, off_s=0.0)
+
+
+def _all_on(net, inputs, ground, dt):
+    from nwnbook.model import JunctionParams
+
+    lam = np.full(net.n_edges, JunctionParams().lambda_max)
+    sim = Simulator(net, inputs, ground, dt, lambda0=lam)
+    run = sim.run(np.zeros((1, len(inputs))), record=Record(nodes=None, network_conductance=True))
+    return run.network_conductance[0]
+
+
+def test_the_published_constants_bring_every_state_back_within_0_1_and_0_3_s():
+    times = state_decay_times()
+    assert times["rate"] == pytest.approx(0.05)
+    assert times["off"] == pytest.approx(0.1) and times["zero"] == pytest.approx(0.3)
+
+
+def test_at_0_v_every_junction_state_falls_at_eta_b_v_reset(decay):
+    net, inputs, ground, run = decay
+    sim = Simulator(net, inputs, ground, run.fine_dt, lambda0=run.lambda_at_drop)
+    steps = 20
+    res = sim.run(np.zeros((steps, len(inputs))), record=Record(junction_state=True))
+    assert np.abs(res.node_voltages).max() == 0.0  # no junction voltage at all
+    rate, lam0 = state_decay_times()["rate"], np.abs(run.lambda_at_drop)
+    far = lam0 > (steps + 1) * rate * run.fine_dt  # states that cannot reach zero yet
+    expected = lam0[far] - rate * run.fine_dt * np.arange(1, steps + 1)[:, None]
+    np.testing.assert_allclose(np.abs(res.junction_state[:, far]), expected, atol=1e-15)
+
+
+def test_no_run_exceeds_the_conductance_bound_after_the_drop(decay):
+    net, inputs, ground, run = decay
+    g = run.after["published decay"]
+    t = np.arange(g.size) * run.fine_dt
+    bound = conductance_decay_bound(t, _all_on(net, inputs, ground, run.fine_dt), dt=run.fine_dt)
+    assert np.all(g <= bound * (1 + 1e-9))
+    # No junction stays on after t_off, so the 99 % fall ends before the bound allows more.
+    assert run.decay_times("published decay", (0.99,))[0] <= state_decay_times()["zero"]
+
+
+def test_a_slower_decay_constant_keeps_the_network_conducting_longer(decay):
+    from nwnbook.model import JunctionParams
+
+    slow = JunctionParams(boost=2.5)
+    assert state_decay_times(slow)["off"] == pytest.approx(0.4)
+    net, inputs, ground, _ = decay
+    drive = mackey_glass_drive(600, len(inputs), seed=2, alpha=1.0)
+    variants = {"b=10": JunctionParams(), "b=2.5": slow}
+    both = decay_after_drive(net, inputs, ground, drive, 0.05, off_s=1.0, variants=variants)
+    fast_g, slow_g = both.after["b=10"], both.after["b=2.5"]
+    # 0.2 s after the drop: past the fast decay's t_off (0.1 s), before the slow one's.
+    assert slow_g[40] > 100 * fast_g[40]
+    fast_t, slow_t = (both.decay_times(name, (0.9,))[0] for name in variants)
+    assert slow_t > 2 * fast_t
+
+
+def test_a_drop_to_a_level_below_v_reset_is_accepted_and_a_negative_one_refused(decay):
+    net, inputs, ground, _ = decay
+    drive = mackey_glass_drive(40, len(inputs), seed=2)
+    run = decay_after_drive(net, inputs, ground, drive, 0.05, shown=5, off_s=0.2, off_level=3.5e-3)
+    assert run.after["published decay"].shape == (40,)
+    with pytest.raises(ValueError, match="off_level"):
+        decay_after_drive(net, inputs, ground, drive, 0.05, shown=5, off_s=0.2, off_level=-1.0)

@@ -74,13 +74,14 @@ def sweep(
         params = {**(base or {}), field: value}
         configs = profile.realisations(case, seeds, params, 500, n_windows=n_windows)
         # The default value's runs are one evaluation, whichever sweep asks for them.
-        what = "defaults" if value == default and not base else f"{field}-{_slug(value)}"
+        shared = value == default and not base
+        what = "defaults" if shared else f"{field}-{_slug(value)}"
         out[value] = run_cached(
             f"{prefix}-{case.slug}-{what}",
             case,
             configs,
             layout,
-            source=f"{prefix}-{field}",
+            source=f"{prefix}-{'defaults' if shared else field}",
             params=params,
             workers=workers,
             progress=progress,

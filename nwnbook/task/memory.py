@@ -8,6 +8,14 @@ holds every electrode at 0 V with a finer step from the states at the drop, once
 set of junction constants, and records the network conductance; the decay times come
 from :func:`nwnbook.task.metrics.decay_time`.
 
+With every electrode at 0 V every node is at 0 V (Kirchhoff's laws have no other
+solution), so every junction voltage is 0 and Eq. 1 decays every state at the same
+rate ``eta b V_reset``, whatever the network, the electrodes or the drive before:
+:func:`state_decay_times` gives when the last junction leaves the on state and when it
+reaches zero, and :func:`conductance_decay_bound` the network conductance that no run
+can exceed after the drop. Those bounds, not the network, set the decay time of this
+model (0.1 s and 0.3 s with the published constants).
+
 Examples
 --------
 >>> from nwnbook.model import choose_electrodes, paper_network
@@ -29,11 +37,18 @@ import numpy as np
 
 from ..errors import check_int, check_real
 from ..model import JunctionParams, NanowireNetwork, Record, Simulator
+from ..model.junction import conductance
 from .inputs import InputScheme, Normaliser, make_input_map
 from .mackey_glass import MackeyGlass
 from .metrics import decay_time
 
-__all__ = ["DecayRun", "decay_after_drive", "mackey_glass_drive"]
+__all__ = [
+    "DecayRun",
+    "conductance_decay_bound",
+    "decay_after_drive",
+    "mackey_glass_drive",
+    "state_decay_times",
+]
 
 VARIANTS = {
     "published decay": JunctionParams(),
@@ -101,8 +116,10 @@ def decay_after_drive(
     off_s: float = 10.0,
     fine_factor: int = 10,
     variants: dict[str, JunctionParams] | None = None,
+    off_level: float = 0.0,
 ) -> DecayRun:
-    """Run ``drive`` (recording its last ``shown`` steps), then ``off_s`` seconds at 0 V.
+    """Run ``drive`` (recording its last ``shown`` steps), then ``off_s`` seconds with every
+    input at ``off_level`` (0 V by default).
 
     Parameters
     ----------
@@ -121,6 +138,9 @@ def decay_after_drive(
     variants : dict of str to JunctionParams, optional
         Junction constants of the relaxation runs; default :data:`VARIANTS`. The
         driven part uses the published constants.
+    off_level : float
+        Input voltage (V) after the drop: the paper's drive drops "below V_reset",
+        which 0 V (the default) satisfies and so does any level under ``v_reset``.
     """
     shown = check_int("shown", shown, 1, len(drive))
     check_real("off_s", off_s, low=0, low_open=True, unit="s")
@@ -130,7 +150,8 @@ def decay_after_drive(
     last = sim.run(drive[-shown:], record=Record(nodes=None, network_conductance=True))
     lambda_at_drop = sim.lam.copy()
     fine_dt = dt / fine_factor
-    off = np.zeros((round(off_s / fine_dt), len(inputs)))
+    check_real("off_level", off_level, low=0, unit="V")
+    off = np.full((round(off_s / fine_dt), len(inputs)), float(off_level))
     after = {}
     for name, params in (variants or VARIANTS).items():
         relax = Simulator(network, inputs, ground, fine_dt, params=params, lambda0=lambda_at_drop)
@@ -138,3 +159,62 @@ def decay_after_drive(
             off, record=Record(nodes=None, network_conductance=True)
         ).network_conductance
     return DecayRun(drive[-shown:], last.network_conductance, after, dt, fine_dt, lambda_at_drop)
+
+
+def state_decay_times(params: JunctionParams | None = None) -> dict[str, float]:
+    """When the junction states are back, with every junction voltage at 0.
+
+    With ``|V| = 0 < V_reset``, Eq. 1 gives ``d|lambda|/dt = -eta b V_reset`` for every
+    junction, so a state starting at most at ``lambda_max`` is below ``lambda_crit``
+    (off: the tunnelling gap is open) after ``t_off`` and at zero after ``t_zero``:
+
+    .. math::
+
+        t_\\mathrm{off} = \\frac{\\lambda_\\max - \\lambda_\\mathrm{crit}}
+        {\\eta b V_\\mathrm{reset}}, \\qquad
+        t_\\mathrm{zero} = \\frac{\\lambda_\\max}{\\eta b V_\\mathrm{reset}}
+
+    Returns
+    -------
+    dict
+        ``rate`` (V s per s), ``off`` and ``zero`` (s): 0.05, 0.1 and 0.3 with the
+        published constants.
+    """
+    p = params or JunctionParams()
+    rate = p.eta * p.boost * p.v_reset
+    return {
+        "rate": rate,
+        "off": (p.lambda_max - p.lambda_crit) / rate,
+        "zero": p.lambda_max / rate,
+    }
+
+
+def conductance_decay_bound(
+    t: np.ndarray, all_on: float, params: JunctionParams | None = None, dt: float = 0.0
+) -> np.ndarray:
+    """The largest network conductance (S) possible ``t`` seconds after a drop to 0 V.
+
+    Every junction state is at most ``lambda_max - rate t`` (:func:`state_decay_times`),
+    so every junction conductance is at most ``g(lambda_max - rate t)``, and by
+    Rayleigh's monotonicity the network conductance is at most that of the same network
+    with every junction at that conductance: ``all_on g(lambda_max - rate t) / g_on``.
+
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (T,)
+        Seconds after the drop (>= 0).
+    all_on : float
+        Network conductance (S) with every junction on (``lambda = lambda_max``).
+    params : JunctionParams, optional
+    dt : float
+        Time step (s) of the simulation compared: the published decay branch leaves a
+        state chattering within ``rate dt`` of zero, so the bound's state never goes
+        below that.
+    """
+    p = params or JunctionParams()
+    t = np.asarray(t, dtype=float)
+    rate = state_decay_times(p)["rate"]
+    lam = np.clip(p.lambda_max - rate * t, rate * dt, p.lambda_max)
+    g = conductance(lam, p)
+    g_on = conductance(np.array([p.lambda_max]), p)[0]
+    return all_on * g / g_on
