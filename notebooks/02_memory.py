@@ -22,12 +22,24 @@
 # network conductance decays over about 0.4 s. This chapter repeats that experiment.
 
 # %% tags=["remove-cell"]
+import numpy as np
+from IPython.display import Markdown, display
 from myst_nb import glue
 
-from nwnbook import choose_electrodes, paper_network
+from nwnbook import Record, Simulator, choose_electrodes, paper_network
+from nwnbook.model import JunctionParams
 from nwnbook.report import figures
 from nwnbook.report.style import chapter_setup, glue_figure
-from nwnbook.task.memory import decay_after_drive, mackey_glass_drive
+from nwnbook.report.tables import markdown_table
+from nwnbook.task.memory import (
+    VARIANTS,
+    Relaxation,
+    conductance_decay_bound,
+    decay_after_drive,
+    mackey_glass_drive,
+    state_decay_times,
+)
+from nwnbook.task.metrics import decay_time
 
 PROFILE, _ = chapter_setup()
 
@@ -53,7 +65,14 @@ dt = 0.05  # s per input value
 net = paper_network(seed=0, n_nodes=PROFILE.n_nodes)
 inputs, ground = choose_electrodes(net.n_nodes, PROFILE.n_inputs, seed=0)
 drive = mackey_glass_drive(20_000, len(inputs), seed=0)  # 1000 s of drive (V)
-run = decay_after_drive(net, inputs, ground, drive, dt, shown=300, off_s=10.0, fine_factor=10)
+# The two decay branches, and two readings of the paper discussed below, all from the
+# same states at the drop.
+relaxations = {
+    **VARIANTS,
+    "b = 2.5": Relaxation(JunctionParams(boost=2.5)),
+    "b = 10, drop to 3.5 mV": Relaxation(off_level=3.5e-3),
+}
+run = decay_after_drive(net, inputs, ground, drive, dt, shown=300, off_s=10.0, variants=relaxations)
 
 # %% tags=["hide-input"]
 glue("mem-nodes", net.n_nodes, display=False)
@@ -84,7 +103,8 @@ glue_figure("fig-decay", fig)
 
 # %%
 rows = []
-for name, after in run.after.items():
+for name in VARIANTS:
+    after = run.after[name]
     times = run.decay_times(name, (0.5, 0.9, 0.99))
     rows.append((name, run.before[-1], after[-1], *times))
     print(
@@ -103,13 +123,74 @@ glue("decay-ratio", f"{rows[0][1] / rows[0][2]:.0f}", display=False)
 # by a factor of {glue:text}`decay-ratio`: faster than the paper's ≈ 0.4 s
 # ({numref}`fig-decay`). The fall is a cliff rather than an exponential: the junctions
 # that were on sit near $\lambda_\max$ and stay conducting until their state has decayed
-# past $\lambda_\mathrm{crit}$, then their tunnelling gap opens within a few steps. With the group's
-# constants ($\eta = 1$, $b = 10$, $V_\mathrm{reset} = 5$ mV) a junction at 0 V loses, by
-# the last case of {eq}`eq-junction-state`, $\eta b V_\mathrm{reset} = 0.05$ V s per
-# second of state, so a junction just on
-# ($\lambda \approx \lambda_\mathrm{crit} = 0.01$ V s) needs 0.2 s to reach
-# $\lambda = 0$, but its tunnelling conductance falls by orders of magnitude within the
-# first fraction of that. The paper's 0.4 s may count the whole return of $\lambda$,
-# use a larger $\lambda$ before the drop, or other constants; we do not tune the
-# constants to match it (reproduction notes). Stopping the decay at zero changes the
-# settled value, not the speed.
+# past $\lambda_\mathrm{crit}$, then their tunnelling gap opens within a few steps.
+# Stopping the decay at zero changes the settled value, not the speed.
+#
+# ## Why no network of this model decays in 0.4 s
+#
+# With every electrode at 0 V, Kirchhoff's laws leave every node at 0 V, so every
+# junction voltage is 0 and the last case of {eq}`eq-junction-state` takes the same
+# amount, $\eta b V_\mathrm{reset}$ per second, off every state, whatever the network,
+# the electrodes or the drive before the drop. With the group's constants ($\eta = 1$,
+# $b = 10$, $V_\mathrm{reset} = 5$ mV) that is 0.05 V s per second: a junction at the
+# cap $\lambda_\max = 0.015$ V s is off ($\lambda < \lambda_\mathrm{crit} = 0.01$ V s)
+# after {glue:text}`bound-off` s and back at zero after {glue:text}`bound-zero` s
+# (`nwnbook.task.memory.state_decay_times`). Every junction conductance is then at most
+# $g(\lambda_\max - \eta b V_\mathrm{reset}\, t)$, and by Rayleigh's monotonicity the
+# network's conductance is at most that of the same network with every junction at that
+# value (`conductance_decay_bound`; a test checks simulated decays against it). The
+# bound is a property of the constants, not of the network: no wire drop or electrode
+# layout of this model can hold its conductance for 0.4 s after a drop to 0 V.
+#
+# Two readings of the paper give ≈ 0.4 s, and the figure below runs both from the same
+# states at the drop:
+#
+# - **A slower decay constant.** $t_\mathrm{off}$ scales as $1/b$; $b = 2.5$ gives
+#   0.4 s. The group's other published code uses $b$ = 1, 2 and 10.
+# - **A drop to a level below $V_\mathrm{reset}$ rather than to 0 V.** The paper
+#   drops the input "below $V_\mathrm{reset}$". With every input at 3.5 mV and the
+#   ground at 0 V, the junction voltages are the differences between neighbouring
+#   nodes, most of them far below 3.5 mV.
+
+# %% tags=["hide-input"]
+times = state_decay_times()
+glue("bound-off", f"{times['off']:.2f}", display=False)
+glue("bound-zero", f"{times['zero']:.2f}", display=False)
+curves = {"published: b = 10, drop to 0 V": run.after["published decay"]}
+curves |= {name: run.after[name] for name in ("b = 2.5", "b = 10, drop to 3.5 mV")}
+t = np.arange(run.after["published decay"].size) * run.fine_dt
+lam_on = np.full(net.n_edges, JunctionParams().lambda_max)
+probe = Simulator(net, inputs, ground, run.fine_dt, lambda0=lam_on).run(
+    np.zeros((1, len(inputs))), record=Record(nodes=None, network_conductance=True)
+)
+bound = conductance_decay_bound(t, probe.network_conductance[0], dt=run.fine_dt)
+fig = figures.decay_readings(run.before[-1], curves, run.fine_dt, bound)
+glue_figure("fig-decay-readings", fig)
+rows, found = [], {}
+for label, g in curves.items():
+    full = np.concatenate([run.before[-1:], g])
+    found[label] = [decay_time(full, run.fine_dt, 0, f) for f in (0.5, 0.9, 0.99)]
+    rows.append([label, *(f"{v:.3f}" for v in found[label])])
+display(Markdown(markdown_table(["reading", "50 % (s)", "90 % (s)", "99 % (s)"], rows)))
+glue("slow-90", f"{found['b = 2.5'][1]:.2f}", display=False)
+glue("low-90", f"{found['b = 10, drop to 3.5 mV'][1]:.2f}", display=False)
+glue("low-99", f"{found['b = 10, drop to 3.5 mV'][2]:.2f}", display=False)
+
+# %% [markdown]
+# ```{glue:figure} fig-decay-readings
+# :name: fig-decay-readings
+# The fraction of the conductance fall still to come after the drop, from the same
+# states, for the published constants, a decay constant $b = 2.5$, and a drop to 3.5 mV
+# instead of 0 V. Dashed: the most any network can keep with the published constants.
+# The dotted line is the paper's ≈ 0.4 s.
+# ```
+#
+# The decay constant moves the whole fall in proportion to $1/b$: with $b = 2.5$ 90 % of
+# it is covered after {glue:text}`slow-90` s, the paper's value. The lower drop level
+# leaves the bulk of the fall where it was (90 % after {glue:text}`low-90` s) and
+# stretches only its tail (99 % after {glue:text}`low-99` s): the inputs all sit at the
+# same voltage, so most junctions between them see almost none of it. **Verdict:** the
+# gap to the paper's 0.4 s is the group's published constants at work, not the
+# network; it closes with a decay constant near 2.5 and not with the drop level. The
+# book keeps the published $b = 10$, the constant every other result here was computed
+# with, and shows this reading beside it (reproduction notes).

@@ -7,6 +7,7 @@ import pytest
 
 from nwnbook.model import Record, Simulator, choose_electrodes, paper_network
 from nwnbook.task.memory import (
+    Relaxation,
     conductance_decay_bound,
     decay_after_drive,
     mackey_glass_drive,
@@ -99,7 +100,7 @@ def test_a_slower_decay_constant_keeps_the_network_conducting_longer(decay):
     assert state_decay_times(slow)["off"] == pytest.approx(0.4)
     net, inputs, ground, _ = decay
     drive = mackey_glass_drive(600, len(inputs), seed=2, alpha=1.0)
-    variants = {"b=10": JunctionParams(), "b=2.5": slow}
+    variants = {"b=10": Relaxation(), "b=2.5": Relaxation(slow)}
     both = decay_after_drive(net, inputs, ground, drive, 0.05, off_s=1.0, variants=variants)
     fast_g, slow_g = both.after["b=10"], both.after["b=2.5"]
     # 0.2 s after the drop: past the fast decay's t_off (0.1 s), before the slow one's.
@@ -111,7 +112,8 @@ def test_a_slower_decay_constant_keeps_the_network_conducting_longer(decay):
 def test_a_drop_to_a_level_below_v_reset_is_accepted_and_a_negative_one_refused(decay):
     net, inputs, ground, _ = decay
     drive = mackey_glass_drive(40, len(inputs), seed=2)
-    run = decay_after_drive(net, inputs, ground, drive, 0.05, shown=5, off_s=0.2, off_level=3.5e-3)
-    assert run.after["published decay"].shape == (40,)
+    low = {"low": Relaxation(off_level=3.5e-3)}
+    run = decay_after_drive(net, inputs, ground, drive, 0.05, shown=5, off_s=0.2, variants=low)
+    assert run.after["low"].shape == (40,)
     with pytest.raises(ValueError, match="off_level"):
-        decay_after_drive(net, inputs, ground, drive, 0.05, shown=5, off_s=0.2, off_level=-1.0)
+        Relaxation(off_level=-1.0)

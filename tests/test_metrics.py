@@ -111,3 +111,21 @@ def test_nrmse_divides_by_a_given_range_instead_of_the_window_range():
 def test_nrmse_refuses_a_range_that_is_not_positive(span):
     with pytest.raises(NwnbookError, match="span"):
         nrmse(np.array([0.0, 1.0]), np.array([0.0, 1.0]), span=span)
+
+
+def test_a_decorrelated_prediction_scores_root_two_times_the_window_mean_predictor():
+    from nwnbook.task.mackey_glass import MackeyGlass
+    from nwnbook.task.metrics import decorrelated_nrmse
+
+    y = MackeyGlass(tau=18).generate(30_000)
+    t = y[:500]
+    mean_predictor = nrmse(t, np.full(t.size, t.mean()))
+    assert decorrelated_nrmse(t, 0) == pytest.approx(np.sqrt(2) * mean_predictor)
+    assert decorrelated_nrmse(t, 500) == 0.0
+    assert decorrelated_nrmse(t, 250) == pytest.approx(mean_predictor)  # v = T / 2
+    # An unrelated stretch of the same series scores what the formula expects, on average.
+    rng = np.random.default_rng(0)
+    starts = rng.integers(0, 29_000, size=(200, 2))
+    measured = np.mean([nrmse(y[a : a + 500], y[b : b + 500]) for a, b in starts])
+    expected = np.mean([decorrelated_nrmse(y[a : a + 500], 0) for a, _ in starts])
+    assert measured == pytest.approx(expected, rel=0.05)

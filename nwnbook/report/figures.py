@@ -16,7 +16,13 @@ module lists its own):
 
 from __future__ import annotations
 
-from .network import conductance_decay, conductance_snapshots, degree_histograms, wire_drop
+from .network import (
+    conductance_decay,
+    conductance_snapshots,
+    decay_readings,
+    degree_histograms,
+    wire_drop,
+)
 from .prediction import (
     accuracy_by_case,
     error_against_horizon,
@@ -34,6 +40,7 @@ __all__ = [
     "accuracy_by_case",
     "conductance_decay",
     "conductance_snapshots",
+    "decay_readings",
     "degree_histograms",
     "error_against_horizon",
     "hyperparameter_slices",

@@ -9,6 +9,7 @@ function                       draws                                    chapter
 :func:`conductance_snapshots`  junction conductances at chosen steps    1
 :func:`degree_histograms`      degree histograms of several networks    1
 :func:`conductance_decay`      drive and network conductance at a drop  2
+:func:`decay_readings`         the fall after a drop under each reading 2
 =============================  =======================================  =======
 """
 
@@ -25,7 +26,13 @@ from matplotlib.figure import Figure
 from ..model import JunctionParams, NanowireNetwork
 from ..model.network import PAPER_EDGES, PAPER_NODES
 
-__all__ = ["conductance_decay", "conductance_snapshots", "degree_histograms", "wire_drop"]
+__all__ = [
+    "conductance_decay",
+    "conductance_snapshots",
+    "decay_readings",
+    "degree_histograms",
+    "wire_drop",
+]
 
 
 def wire_drop(network: NanowireNetwork) -> Figure:
@@ -192,4 +199,59 @@ def conductance_decay(
     inset.set_title(f"first {zoom_s:g} s (paper: ~{paper_s:g} s)", fontsize=8)
     inset.tick_params(labelsize=7)
     inset.legend(fontsize=6, loc="upper right")
+    return fig
+
+
+def decay_readings(
+    before: float,
+    curves: Mapping[str, np.ndarray],
+    fine_dt: float,
+    bound: np.ndarray | None = None,
+    paper_s: float = 0.4,
+    window_s: float = 1.0,
+) -> Figure:
+    """The fraction of the conductance fall still to come after a drop, per reading.
+
+    Parameters
+    ----------
+    before : float
+        Network conductance (S) in the last driven step.
+    curves : mapping of str to numpy.ndarray, shape (m,)
+        Network conductance (S) every ``fine_dt`` seconds after the drop, by label.
+    fine_dt : float
+        Step after the drop (s).
+    bound : numpy.ndarray, shape (m,), optional
+        The largest conductance (S) any network can have at those times with the
+        published constants (:func:`nwnbook.task.memory.conductance_decay_bound`);
+        drawn on the same scale, against the first curve's settled value.
+    paper_s : float
+        The paper's decay time (s), dotted.
+    window_s : float
+        Seconds shown.
+
+    Returns
+    -------
+    Figure
+        One axes: remaining fraction ``(G(t) - G_end) / (G_before - G_end)`` against time.
+    """
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    for label, g in curves.items():
+        t = np.arange(g.size) * fine_dt
+        keep = t <= window_s
+        ax.plot(t[keep], (g[keep] - g[-1]) / (before - g[-1]), lw=1.4, label=label)
+    if bound is not None:
+        g0 = next(iter(curves.values()))
+        t = np.arange(bound.size) * fine_dt
+        keep = t <= window_s
+        frac = np.minimum((bound[keep] - g0[-1]) / (before - g0[-1]), 1.0)
+        ax.plot(t[keep], frac, "k--", lw=1, label="bound, published constants")
+    ax.axvline(paper_s, color="0.4", ls=":", lw=1)
+    ax.text(paper_s, 1.02, f" paper ≈ {paper_s:g} s", fontsize=8, color="0.3")
+    ax.set(
+        xlabel="time after the drop (s)",
+        ylabel="fall still to come",
+        ylim=(-0.02, 1.08),
+        xlim=(0, window_s),
+    )
+    ax.legend(fontsize=8, loc="upper right")
     return fig

@@ -31,7 +31,7 @@ True
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -43,16 +43,39 @@ from .mackey_glass import MackeyGlass
 from .metrics import decay_time
 
 __all__ = [
+    "VARIANTS",
     "DecayRun",
+    "Relaxation",
     "conductance_decay_bound",
     "decay_after_drive",
     "mackey_glass_drive",
     "state_decay_times",
 ]
 
+@dataclass(frozen=True)
+class Relaxation:
+    """How the network relaxes after the drop: junction constants and the input level.
+
+    Parameters
+    ----------
+    params : JunctionParams
+        Junction constants after the drop (the drive before it uses the published ones).
+    off_level : float
+        Voltage (V, >= 0) on every input after the drop. The paper drops the input
+        "below V_reset", which 0 V (the default) satisfies and so does any level under
+        ``params.v_reset``.
+    """
+
+    params: JunctionParams = field(default_factory=JunctionParams)
+    off_level: float = 0.0
+
+    def __post_init__(self) -> None:
+        check_real("off_level", self.off_level, low=0, unit="V")
+
+
 VARIANTS = {
-    "published decay": JunctionParams(),
-    "stop at zero": JunctionParams(decay_stops_at_zero=True),
+    "published decay": Relaxation(),
+    "stop at zero": Relaxation(JunctionParams(decay_stops_at_zero=True)),
 }
 """The two decay branches compared by default: the published one and the stop at zero."""
 
@@ -115,11 +138,10 @@ def decay_after_drive(
     shown: int = 300,
     off_s: float = 10.0,
     fine_factor: int = 10,
-    variants: dict[str, JunctionParams] | None = None,
-    off_level: float = 0.0,
+    variants: dict[str, Relaxation] | None = None,
 ) -> DecayRun:
-    """Run ``drive`` (recording its last ``shown`` steps), then ``off_s`` seconds with every
-    input at ``off_level`` (0 V by default).
+    """Run ``drive`` (recording its last ``shown`` steps), then ``off_s`` seconds after the
+    drop once per relaxation, each from the states at the drop.
 
     Parameters
     ----------
@@ -132,15 +154,12 @@ def decay_after_drive(
     shown : int
         Driven steps recorded before the drop (``1 <= shown <= S``).
     off_s : float
-        Seconds at 0 V after the drop, simulated every ``dt / fine_factor``.
+        Seconds after the drop, simulated every ``dt / fine_factor``.
     fine_factor : int
         How much finer the relaxation step is.
-    variants : dict of str to JunctionParams, optional
-        Junction constants of the relaxation runs; default :data:`VARIANTS`. The
-        driven part uses the published constants.
-    off_level : float
-        Input voltage (V) after the drop: the paper's drive drops "below V_reset",
-        which 0 V (the default) satisfies and so does any level under ``v_reset``.
+    variants : dict of str to Relaxation, optional
+        The relaxations after the drop (junction constants and input level); default
+        :data:`VARIANTS`.
     """
     shown = check_int("shown", shown, 1, len(drive))
     check_real("off_s", off_s, low=0, low_open=True, unit="s")
@@ -150,12 +169,14 @@ def decay_after_drive(
     last = sim.run(drive[-shown:], record=Record(nodes=None, network_conductance=True))
     lambda_at_drop = sim.lam.copy()
     fine_dt = dt / fine_factor
-    check_real("off_level", off_level, low=0, unit="V")
-    off = np.full((round(off_s / fine_dt), len(inputs)), float(off_level))
+    n_off = round(off_s / fine_dt)
     after = {}
-    for name, params in (variants or VARIANTS).items():
-        relax = Simulator(network, inputs, ground, fine_dt, params=params, lambda0=lambda_at_drop)
-        after[name] = relax.run(
+    for name, relax in (variants or VARIANTS).items():
+        off = np.full((n_off, len(inputs)), relax.off_level)
+        sim_off = Simulator(
+            network, inputs, ground, fine_dt, params=relax.params, lambda0=lambda_at_drop
+        )
+        after[name] = sim_off.run(
             off, record=Record(nodes=None, network_conductance=True)
         ).network_conductance
     return DecayRun(drive[-shown:], last.network_conductance, after, dt, fine_dt, lambda_at_drop)

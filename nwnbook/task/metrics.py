@@ -13,6 +13,8 @@
 - Valid prediction time: steps until ``|y_hat - y| / range(y)`` first exceeds a
   threshold (default 0.2), also in Lyapunov times.
 - Floors on the same window: predicting the training mean, holding the last true value.
+- What a bounded prediction that tracks for ``v`` steps and then wanders the attractor
+  independently of the truth can score over ``T`` steps (:func:`decorrelated_nrmse`).
 - Memory decay time: how long a recorded quantity (e.g. the network conductance)
   takes to cover a fraction of its fall once the drive is removed (paper Fig. 2).
 
@@ -46,6 +48,7 @@ __all__ = [
     "WINDOW_METRICS",
     "accuracy",
     "decay_time",
+    "decorrelated_nrmse",
     "delay_embed",
     "floors",
     "js_distance",
@@ -218,6 +221,36 @@ def floors(y_true: np.ndarray, train_mean: float, last_value: float) -> dict[str
         "mean": accuracy(t, np.full_like(t, train_mean)),
         "last_value": accuracy(t, np.full_like(t, last_value)),
     }
+
+
+def decorrelated_nrmse(y_true: np.ndarray, valid_steps: np.ndarray | int) -> np.ndarray:
+    """Expected NRMSE over the window of a prediction that is exact for ``valid_steps``
+    steps and then an independent sample of the same attractor.
+
+    After decorrelation the error of two independent values with the true window's
+    variance ``s^2`` has mean square ``2 s^2`` (an unrelated stretch of the true
+    series), against ``s^2`` for the window-mean predictor, so over ``T`` steps
+
+    .. math:: \\mathrm{NRMSE} \\approx \\frac{s}{y_\\max - y_\\min}
+              \\sqrt{2 \\, \\frac{T - v}{T}}
+
+    It is below the mean predictor's ``s / (y_max - y_min)`` only when ``v > T / 2``:
+    a bounded run that stays on the attractor beats predicting the mean over T = 500
+    only if it tracks the truth for more than 250 steps.
+
+    Parameters
+    ----------
+    y_true : numpy.ndarray, shape (T,)
+        The true window.
+    valid_steps : int or numpy.ndarray
+        Steps the prediction tracks (0 <= v <= T).
+    """
+    t = np.asarray(y_true, dtype=np.float64)
+    span = float(np.ptp(t))
+    if t.size < 2 or span == 0:
+        raise NwnbookError("y_true needs at least two distinct values")
+    v = np.clip(np.asarray(valid_steps, dtype=np.float64), 0, t.size)
+    return float(t.std()) / span * np.sqrt(2.0 * (t.size - v) / t.size)
 
 
 def decay_time(x: np.ndarray, dt: float, start: int, fraction: float = 0.9) -> float:
