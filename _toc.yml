@@ -21,6 +21,7 @@ parts:
   - caption: Beyond the paper
     chapters:
       - file: notebooks/07_open_questions
+      - file: notebooks/08_departures
   - caption: Reproducibility
     chapters:
       - file: reproduction

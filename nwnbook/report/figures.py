@@ -11,11 +11,13 @@ module lists its own):
 - :mod:`nwnbook.report.network`: the network itself (chapters 1 and 2);
 - :mod:`nwnbook.report.prediction`: predictions and their metrics (chapters 3, 4, 6);
 - :mod:`nwnbook.report.tuning`: the Optuna studies (chapter 5);
-- :mod:`nwnbook.report.sizes`: the studies beyond the paper (chapter 7).
+- :mod:`nwnbook.report.sizes`: the studies beyond the paper (chapter 7);
+- :mod:`nwnbook.report.departures`: the departures from the paper (chapter 8).
 """
 
 from __future__ import annotations
 
+from .departures import factor_effects, long_horizon_error, window_ranges
 from .network import (
     conductance_decay,
     conductance_snapshots,
@@ -43,11 +45,14 @@ __all__ = [
     "decay_readings",
     "degree_histograms",
     "error_against_horizon",
+    "factor_effects",
     "hyperparameter_slices",
+    "long_horizon_error",
     "optimisation_history",
     "paper_comparison",
     "phase_portraits",
     "spectra",
     "training_and_autonomy",
+    "window_ranges",
     "wire_drop",
 ]

@@ -34,7 +34,13 @@ import numpy as np
 
 from ..errors import NwnbookError, check_int
 
-__all__ = ["WINDOW_DRAWS", "WINDOW_SPAN", "window_offset", "window_offsets"]
+__all__ = [
+    "WINDOW_DRAWS",
+    "WINDOW_SPAN",
+    "window_offset",
+    "window_offsets",
+    "window_range_ratios",
+]
 
 WINDOW_SPAN = 20_000
 """Offsets are drawn in ``[0, WINDOW_SPAN)`` input steps: 40 times the long window
@@ -86,3 +92,35 @@ def window_offsets(seed: int, n_windows: int, draw: str = "seeded") -> list[int]
             )
         return [0]
     return [window_offset(seed, k) for k in range(n_windows)]
+
+
+def window_range_ratios(
+    series: np.ndarray, offsets, teacher_inputs: int, score_window: int
+) -> np.ndarray:
+    """Range of each run's score window over the range of its teacher-forced part.
+
+    The NRMSE of Eq. 5 divides by the score window's range, so a narrow window makes
+    the same error count for more; this is how narrow the windows at ``offsets`` are.
+
+    Parameters
+    ----------
+    series : numpy.ndarray, shape (n,)
+        The raw series, long enough for the last offset's run.
+    offsets : sequence of int
+        Series offsets of the runs.
+    teacher_inputs, score_window : int
+        Teacher-forced inputs ``M`` of a run and its score window (steps).
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(offsets),)
+    """
+    y = np.asarray(series, dtype=np.float64)
+    out = []
+    for o in offsets:
+        end = o + teacher_inputs + score_window
+        if end > y.size:
+            raise NwnbookError(f"series has {y.size} values; offset {o} needs {end}")
+        train, window = y[o : o + teacher_inputs], y[o + teacher_inputs : end]
+        out.append(np.ptp(window) / np.ptp(train))
+    return np.array(out)
