@@ -421,7 +421,11 @@ def build_parser() -> argparse.ArgumentParser:
     _case_args(p, required=True)
     p.add_argument("--trials", type=_positive_int, help="finished trials wanted (profile's)")
     p.add_argument("--space", help="search space: paper, wide or smoke (profile's default)")
-    p.add_argument("--study", help="study name (default <method>-tau<tau>-<space>-<profile>)")
+    p.add_argument(
+        "--study",
+        help="study name (default e.g. vn-tau18-wide-h500-seeded-quick: case, space, "
+        "objective, profile)",
+    )
     p.add_argument("--seed", type=_nonneg_int, default=0, help="sampler seed")
     p.add_argument("--no-prune", action="store_true", help="never prune a trial early")
     _protocol_args(p, workers_default=1)
