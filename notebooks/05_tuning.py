@@ -20,8 +20,10 @@
 # The paper selects hyperparameters per (method, τ) by Bayesian optimisation with Optuna
 # {cite}`akiba2019optuna`. `nwnbook.pipeline.tuning` runs one seeded TPE study per case.
 # A trial scores the mean closed-loop accuracy over T = 100 on the profile's *tuning*
-# realisations (seeds 0, 1, 2, …), which are never used for the reported numbers; a
-# diverged run scores −1 and the trial still completes. The first trial of every study
+# realisations (seeds 0, 1, 2, …, each on its own window of the series), which are never
+# used for the reported numbers. Each tuning run lasts 500 closed-loop steps, and a run
+# that diverges anywhere in them scores −1, so that a trial cannot win on the first 100
+# steps and then leave the attractor (chapter 8); the trial still completes. The first trial of every study
 # is the hand-picked default, so tuning cannot report worse than the defaults on its own
 # realisations; whether that carries over to fresh realisations is what the previous
 # chapters measured. After eight trials a median pruner stops a trial after one or two
