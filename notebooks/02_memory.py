@@ -145,8 +145,10 @@ glue("decay-ratio", f"{rows[0][1] / rows[0][2]:.0f}", display=False)
 # Two readings of the paper give ≈ 0.4 s, and the figure below runs both from the same
 # states at the drop:
 #
-# - **A slower decay constant.** $t_\mathrm{off}$ scales as $1/b$; $b = 2.5$ gives
-#   0.4 s. The group's other published code uses $b$ = 1, 2 and 10.
+# - **A slower decay constant.** At 0 V the states fall linearly at a rate
+#   proportional to $b$, so the whole fall stretches by $10/b$: $b = 2.5$ puts the last
+#   junction off ($t_\mathrm{off}$) at 0.4 s. The group's other published code uses
+#   $b$ = 1, 2 and 10.
 # - **A drop to a level below $V_\mathrm{reset}$ rather than to 0 V.** The paper
 #   drops the input "below $V_\mathrm{reset}$". With every input at 3.5 mV and the
 #   ground at 0 V, the junction voltages are the differences between neighbouring
@@ -173,6 +175,9 @@ for label, g in curves.items():
     rows.append([label, *(f"{v:.3f}" for v in found[label])])
 display(Markdown(markdown_table(["reading", "50 % (s)", "90 % (s)", "99 % (s)"], rows)))
 glue("slow-90", f"{found['b = 2.5'][1]:.2f}", display=False)
+# The fall at 0 V stretches by 10 / b, so b = 10 t_90 / 0.4 s puts 90 % of it at 0.4 s.
+published_90 = found["published: b = 10, drop to 0 V"][1]
+glue("b-match", f"{JunctionParams().boost * published_90 / 0.4:.1f}", display=False)
 glue("low-90", f"{found['b = 10, drop to 3.5 mV'][1]:.2f}", display=False)
 glue("low-99", f"{found['b = 10, drop to 3.5 mV'][2]:.2f}", display=False)
 
@@ -186,11 +191,12 @@ glue("low-99", f"{found['b = 10, drop to 3.5 mV'][2]:.2f}", display=False)
 # ```
 #
 # The decay constant moves the whole fall in proportion to $1/b$: with $b = 2.5$ 90 % of
-# it is covered after {glue:text}`slow-90` s, the paper's value. The lower drop level
+# it is covered after {glue:text}`slow-90` s, and $b$ = {glue:text}`b-match` would put
+# the 90 % point at the paper's 0.4 s. The lower drop level
 # leaves the bulk of the fall where it was (90 % after {glue:text}`low-90` s) and
 # stretches only its tail (99 % after {glue:text}`low-99` s): the inputs all sit at the
 # same voltage, so most junctions between them see almost none of it. **Verdict:** the
 # gap to the paper's 0.4 s is the group's published constants at work, not the
-# network; it closes with a decay constant near 2.5 and not with the drop level. The
+# network; it closes with a decay constant of about 2.5–3 and not with the drop level. The
 # book keeps the published $b = 10$, the constant every other result here was computed
 # with, and shows this reading beside it (reproduction notes).

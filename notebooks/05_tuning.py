@@ -23,12 +23,13 @@
 # realisations (seeds 0, 1, 2, …, each on its own window of the series), which are never
 # used for the reported numbers. Each tuning run lasts 500 closed-loop steps, and a run
 # that diverges anywhere in them scores −1, so that a trial cannot win on the first 100
-# steps and then leave the attractor (chapter 8); the trial still completes. The first trial of every study
-# is the hand-picked default, so tuning cannot report worse than the defaults on its own
-# realisations; whether that carries over to fresh realisations is what the previous
-# chapters measured. After eight trials a median pruner stops a trial after one or two
-# of its realisations when its running mean is below the median of the earlier trials
-# at that point; a pruned trial counts towards the budget and cannot be the best.
+# steps and then leave the attractor (chapter 8); the trial still completes. The first
+# trial of every study is the hand-picked default, so tuning cannot report worse than
+# the defaults on its own realisations; whether that carries over to fresh realisations
+# is what the previous chapters measured. After eight trials a median pruner stops a
+# trial after one or two of its realisations when its running mean is below the median
+# of the earlier trials at that point; a pruned trial counts towards the budget and
+# cannot be the best.
 
 # %% tags=["remove-cell"]
 import warnings

@@ -22,7 +22,7 @@
 # at τ = 21; the NRMSE over T = 500; predictions that stay on the attractor for
 # T = 500; and the decay time of Fig. 2. This chapter takes each in turn, names the
 # hypotheses, measures them one factor at a time, and gives a verdict. The paper's
-# training NRMSE, which no readout of this kind can reach, is the last section.
+# non-VN training NRMSE, which is no better than persistence, is the last section.
 #
 # Every choice here is made on *exploration* realisations (seeds 100 and up), never on
 # the realisations the book reports; the chapters before this one use the result.
@@ -40,7 +40,7 @@ from nwnbook.report.tables import markdown_table
 from nwnbook.task import CASES, Case
 from nwnbook.task.metrics import decorrelated_nrmse, nrmse
 from nwnbook.task.paper import PAPER_LONG_HORIZON, PAPER_TABLE1
-from nwnbook.task.windows import window_offset, window_range_ratios
+from nwnbook.task.windows import window_offsets, window_range_ratios
 
 PROFILE, LAYOUT = chapter_setup()
 glue_budget(PROFILE)
@@ -93,7 +93,9 @@ display(Markdown(markdown_table(header, rows)))
 ratios, fixed = {}, {}
 for c in (Case("vn", 18), Case("vn", 21)):
     cfg = default[c].records[0].config
-    offsets = [window_offset(s) for s in range(1000, 1400)]
+    offsets = [
+        window_offsets(s, 1, teacher_inputs=cfg.teacher_inputs)[0] for s in range(1000, 1400)
+    ]
     y = cfg.series.generate(max(offsets) + cfg.teacher_inputs + cfg.score_window)
     label = f"τ = {c.tau}"
     ratios[label] = window_range_ratios(y, offsets, cfg.teacher_inputs, cfg.score_window)
@@ -234,11 +236,12 @@ display(Markdown(markdown_table(["case", "settings", "diverged by T=100", "by T=
 # triangles on the right edge are the paper's means.
 
 # %% tags=["hide-input"]
-c0 = CASES[0]
-cfg = best[c0].records[0].config
-y = cfg.series.generate(60_000)
-windows = [y[o : o + 500] for o in range(1000, 59_000, 500)]
 steps = np.arange(0, 501, 10)
+windows = []
+for c in (Case("vn", 18), Case("vn", 21)):  # both delays' windows, pooled
+    y = best[c].records[0].config.series.generate(60_000)
+    windows += [y[o : o + 500] for o in range(1000, 59_000, 500)]
+cfg = best[CASES[0]].records[0].config
 curve = np.mean([decorrelated_nrmse(w, steps) for w in windows], axis=0)
 mean_nrmse = float(np.mean([nrmse(w, np.full(w.size, w.mean())) for w in windows]))
 paper500 = {c: PAPER_LONG_HORIZON[c]["nrmse_500"][0] for c in CASES}
@@ -248,28 +251,29 @@ v_paper = 500 * (1 - (min(paper500.values()) / mean_nrmse) ** 2 / 2)
 glue("mean-nrmse", f"{mean_nrmse:.3f}", display=False)
 glue("v-paper", f"{v_paper:.0f}", display=False)
 glue("lyap-paper", f"{v_paper * cfg.series.lyapunov_exponent():.1f}", display=False)
-valid = [r.metrics["valid_steps"] for c in CASES for ev in evs[c] for r in ev.records]
-glue("v-ours", f"{np.median(valid):.0f}", display=False)
+bounded = [r for c in CASES for ev in evs[c] for r in ev.records if not r.metrics["diverged_500"]]
+glue("v-ours", f"{np.median([r.metrics['valid_steps'] for r in bounded]):.0f}", display=False)
 
 # %% [markdown]
 # ```{glue:figure} fig-t500
 # :name: fig-t500
 # NRMSE over T = 500 against the valid prediction time of every bounded evaluation run
 # (tuned and defaults), the curve of a prediction that tracks for $v$ steps and then
-# decorrelates (averaged over many windows of τ = 18), the mean predictor (dotted,
+# decorrelates (averaged over many windows of τ = 18 and 21), the mean predictor (dotted,
 # {glue:text}`mean-nrmse`) and the paper's means (triangles).
 # ```
 #
-# The dots follow the curve: what keeps a bounded run below the mean predictor is only
-# how long it tracks the truth, and the runs here track for a median of
-# {glue:text}`v-ours` steps. The paper's lowest mean NRMSE at T = 500 would need about
-# {glue:text}`v-paper` steps of tracking on this curve, {glue:text}`lyap-paper` Lyapunov
-# times, while its own T = 100 accuracies put a tenth of the range of error on the
-# prediction within the first Lyapunov time. **Verdict:** the T = 500 gap is not a
-# property of a bounded prediction that this model lacks; it is how long the prediction
-# tracks. A paper value below the mean predictor implies a much longer tracking time than
-# its T = 100 errors suggest, or a different normalisation of the long-horizon NRMSE;
-# the paper does not say which.
+# The curve is an idealisation: a valid run already errs by up to 20 % of the range,
+# and decorrelation is gradual, so real runs lie above it. Within that, what keeps a
+# bounded run below the mean predictor is how long it tracks the truth, and the bounded
+# runs here track for a median of {glue:text}`v-ours` steps. The paper's lowest mean
+# NRMSE at T = 500 would need about {glue:text}`v-paper` steps of tracking on this
+# curve, {glue:text}`lyap-paper` Lyapunov times, while its own T = 100 accuracies put a
+# tenth of the range of error on the prediction within the first Lyapunov time.
+# **Verdict:** the T = 500 gap is not a property of a bounded prediction that this
+# model lacks; it is how long the prediction tracks. A paper value below the mean
+# predictor implies a much longer tracking time than its T = 100 errors suggest, or a
+# different normalisation of the long-horizon NRMSE; the paper does not say which.
 #
 # ## The decay time of Fig. 2
 #
@@ -284,8 +288,8 @@ glue("v-ours", f"{np.median(valid):.0f}", display=False)
 #
 # The paper reports a non-VN training NRMSE of 0.0345 (τ = 18) and 0.047 (τ = 21). A
 # readout with a skip connection predicts $u_{m+1} = W r_m + u_m$, so $W = 0$ is
-# persistence, and ridge regression cannot fit its own training data worse than that at
-# small λ. Persistence on the training part of each case scores:
+# persistence, and the ridge fit, which could choose $W = 0$ at any λ, cannot fit its own
+# training data worse than that. Persistence on the training part of each case scores:
 
 # %% tags=["hide-input"]
 rows = []

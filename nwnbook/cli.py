@@ -97,7 +97,8 @@ def _profile(args):
 
     prof = get_profile(args.profile)
     prof = prof.literal() if args.literal else prof
-    return replace(prof, n_windows=args.windows) if args.windows else prof
+    windows = getattr(args, "windows", None)
+    return replace(prof, n_windows=windows) if windows else prof
 
 
 def _cmd_network(args) -> int:
@@ -311,12 +312,10 @@ def _cmd_departures(args) -> int:
     return 0
 
 
-def _protocol_args(p: argparse.ArgumentParser, workers_default: int | None = None) -> None:
+def _budget_args(p: argparse.ArgumentParser, workers_default: int | None = None) -> None:
+    """Profile, results root, workers, progress and the literal protocol (every command
+    that runs the protocol's realisations)."""
     p.add_argument("--profile", default="quick", help="smoke, quick or paper (default quick)")
-    p.add_argument(
-        "--storage",
-        help="Optuna storage URL or journal file (default results/<profile>/optuna.journal)",
-    )
     p.add_argument(
         "--workers",
         type=_positive_int,
@@ -331,16 +330,29 @@ def _protocol_args(p: argparse.ArgumentParser, workers_default: int | None = Non
         help="the paper's protocol read literally: one fixed window for every realisation, "
         "tuning scored over T = 100 only (results under <profile>-literal)",
     )
+
+
+def _protocol_args(
+    p: argparse.ArgumentParser, workers_default: int | None = None, windows: bool = True
+) -> None:
+    """:func:`_budget_args`, the Optuna storage and ridge search, and (evaluations only)
+    the windows per realisation."""
+    _budget_args(p, workers_default)
     p.add_argument(
-        "--windows",
-        type=_positive_int,
-        help="windows per evaluation realisation (default 1; each a run of its own)",
+        "--storage",
+        help="Optuna storage URL or journal file (default results/<profile>/optuna.journal)",
     )
     p.add_argument(
         "--ridge-search",
         choices=["tpe", "grid"],
         help="search the ridge with TPE or exactly inside each trial (default: the profile's)",
     )
+    if windows:
+        p.add_argument(
+            "--windows",
+            type=_positive_int,
+            help="windows per evaluation realisation (default 1; each a run of its own)",
+        )
 
 
 def _case_args(p: argparse.ArgumentParser, required: bool = False) -> None:
@@ -428,7 +440,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--seed", type=_nonneg_int, default=0, help="sampler seed")
     p.add_argument("--no-prune", action="store_true", help="never prune a trial early")
-    _protocol_args(p, workers_default=1)
+    _protocol_args(p, workers_default=1, windows=False)
     p.set_defaults(func=_cmd_tune)
 
     p = sub.add_parser(
@@ -468,7 +480,7 @@ def build_parser() -> argparse.ArgumentParser:
         nargs="+",
         help="factors to run (default: all of nwnbook.pipeline.departures.FACTORS)",
     )
-    _protocol_args(p)
+    _budget_args(p)
     p.set_defaults(func=_cmd_departures)
 
     p = sub.add_parser("bench", help="simulator speed against the dense MNA reference")

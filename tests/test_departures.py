@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 
 from nwnbook.cli import main
@@ -30,13 +32,26 @@ def test_a_factor_study_runs_on_exploration_realisations_each_on_its_own_window(
     assert [c.washout_in_train for c in levels[True].configs] == [True] * len(ev.configs)
 
 
-def test_levels_are_paired_run_by_run_and_a_level_against_itself_has_no_effect(washout):
+def test_levels_are_paired_on_the_same_realisation_and_window(washout):
     _, levels = washout
     ref, other = levels[False], levels[True]
     zero = paired_effect(ref, ref, "accuracy_100")
     assert zero.mean == zero.sd == 0.0
-    d = paired_effect(ref, other, "accuracy_100")
-    assert d.mean == pytest.approx(other.summary["accuracy_100"].mean - ref.summary.score.mean)
+    # The washout moves the start of the run, not its autonomous window.
+    for a, b in zip(ref.configs, other.configs, strict=True):
+        assert a.series_offset + a.teacher_inputs == b.series_offset + b.teacher_inputs
+    shuffled = replace(other, records=other.records[::-1])
+    with pytest.raises(NwnbookError, match="cannot be paired"):
+        paired_effect(ref, shuffled, "accuracy_100")
+
+
+def test_a_sweep_of_several_levels_is_read_back_whole(tmp_path):
+    layout = ResultsLayout(tmp_path, "smoke")
+    args = (SMOKE, layout, Case("nonvn", 18), "alpha", (0.3, 0.5, 0.7), (100, 101), "t")
+    first = sweep(*args, workers=1)
+    again = sweep(*args, workers=1)
+    assert all(ev.reused for ev in again.values())
+    assert [ev.records for ev in again.values()] == [ev.records for ev in first.values()]
 
 
 def test_runs_on_other_realisations_cannot_be_paired(washout, tmp_path):

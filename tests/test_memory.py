@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from nwnbook.model import Record, Simulator, choose_electrodes, paper_network
+from nwnbook.model import JunctionParams, Record, Simulator, choose_electrodes, paper_network
 from nwnbook.task.memory import (
     Relaxation,
     conductance_decay_bound,
@@ -57,7 +57,6 @@ def test_a_bad_relaxation_length_is_refused_by_name(decay):
 
 
 def _all_on(net, inputs, ground, dt):
-    from nwnbook.model import JunctionParams
 
     lam = np.full(net.n_edges, JunctionParams().lambda_max)
     sim = Simulator(net, inputs, ground, dt, lambda0=lam)
@@ -94,7 +93,6 @@ def test_no_run_exceeds_the_conductance_bound_after_the_drop(decay):
 
 
 def test_a_slower_decay_constant_keeps_the_network_conducting_longer(decay):
-    from nwnbook.model import JunctionParams
 
     slow = JunctionParams(boost=2.5)
     assert state_decay_times(slow)["off"] == pytest.approx(0.4)
@@ -105,8 +103,8 @@ def test_a_slower_decay_constant_keeps_the_network_conducting_longer(decay):
     fast_g, slow_g = both.after["b=10"], both.after["b=2.5"]
     # 0.2 s after the drop: past the fast decay's t_off (0.1 s), before the slow one's.
     assert slow_g[40] > 100 * fast_g[40]
-    fast_t, slow_t = (both.decay_times(name, (0.9,))[0] for name in variants)
-    assert slow_t > 2 * fast_t
+    # At 0 V the states fall linearly at a rate proportional to b: the same fall, 4x slower.
+    np.testing.assert_allclose(slow_g[: 4 * 50 : 4], fast_g[:50], rtol=1e-6)
 
 
 def test_a_drop_to_a_level_below_v_reset_is_accepted_and_a_negative_one_refused(decay):
@@ -115,5 +113,6 @@ def test_a_drop_to_a_level_below_v_reset_is_accepted_and_a_negative_one_refused(
     low = {"low": Relaxation(off_level=3.5e-3)}
     run = decay_after_drive(net, inputs, ground, drive, 0.05, shown=5, off_s=0.2, variants=low)
     assert run.after["low"].shape == (40,)
-    with pytest.raises(ValueError, match="off_level"):
-        Relaxation(off_level=-1.0)
+    for level in (-1.0, JunctionParams().v_reset):
+        with pytest.raises(ValueError, match="off_level"):
+            Relaxation(off_level=level)

@@ -18,7 +18,7 @@ from nwnbook.pipeline.tables import table_markdown, table_rows
 from nwnbook.pipeline.tuning import SPACES, start_params
 from nwnbook.task import CASES, Case
 from nwnbook.task.paper import PAPER_TABLE1
-from nwnbook.task.windows import window_offset
+from nwnbook.task.windows import window_start
 
 optuna.logging.set_verbosity(optuna.logging.WARNING)
 
@@ -46,8 +46,8 @@ def test_each_evaluation_realisation_predicts_its_own_seeded_window(tmp_path):
     ev = evaluate(
         Case("nonvn", 18), "smoke", "default", workers=1, results=tmp_path, progress=False
     )
-    offsets = [c.series_offset for c in ev.configs]
-    assert offsets == [window_offset(s) for s in ev.seeds] and len(set(offsets)) == len(offsets)
+    starts = [c.series_offset + c.teacher_inputs for c in ev.configs]
+    assert starts == [window_start(s) for s in ev.seeds] and len(set(starts)) == len(starts)
     floors = [r.metrics["floor_mean_accuracy_100"] for r in ev.records]
     assert len(set(floors)) == len(floors)  # the floors now have a spread
 
@@ -99,7 +99,7 @@ def test_an_evaluation_records_provenance_and_saves_trajectories(tmp_path):
     info = ev.provenance
     assert {"command", "git_commit", "versions", "date", "wall_s", "cpu_s"} <= set(info)
     assert info["cpu_s"] > 0
-    runs = ResultsLayout(tmp_path, "smoke").runs("default")
+    runs = ResultsLayout(tmp_path, "smoke").runs(ev.name)
     assert sorted(p.name for p in runs.iterdir()) == sorted(r.file for r in ev.records)
     run = ev.load_run(ev.records[0], ResultsLayout(tmp_path, "smoke"))
     assert run.config == ev.records[0].config and run.metrics == ev.records[0].metrics

@@ -29,7 +29,7 @@ def _layout(root):
 
 
 def _run_file(root, ev):
-    return _layout(root).runs(ev.source) / ev.records[0].file
+    return _layout(root).runs(ev.name) / ev.records[0].file
 
 
 def test_an_intact_evaluation_is_reused(evaluated):

@@ -203,14 +203,14 @@ def test_a_pruned_trial_stops_after_its_first_realisation_and_keeps_its_result()
     assert len(trial.user_attrs["accuracies"]) == 1
 
 
-@pytest.mark.parametrize(
-    ("diverged_at", "score"), [(None, 0.9), (150, -1.0), (450, -1.0), (20, -1.0)]
-)
-def test_a_tuning_run_that_diverges_anywhere_in_its_horizon_scores_minus_one(diverged_at, score):
+@pytest.mark.parametrize(("diverged", "score"), [(False, 0.9), (True, -1.0)])
+def test_a_tuning_run_that_diverges_anywhere_in_its_horizon_scores_minus_one(diverged, score):
     from nwnbook.pipeline.tuning import run_score
     from nwnbook.task.experiment import ExperimentConfig, ExperimentResult
 
-    metrics = {"diverged": diverged_at is not None, "accuracy_100": 0.9}
+    # A divergence after step 100 keeps accuracy_100 but still marks the run diverged
+    # (tests/test_experiment.py); the tuning score then ignores accuracy_100.
+    metrics = {"diverged": diverged, "diverged_100": False, "accuracy_100": 0.9}
     result = ExperimentResult(ExperimentConfig(), metrics, *[None] * 4)
     assert run_score(result) == score
 

@@ -26,7 +26,7 @@ NONVN_18 = Case("nonvn", 18)
 
 def study_sizes(profile: Profile) -> dict[str, tuple]:
     """The network sizes and readout-subset sizes (None: all free nodes) of a profile."""
-    if profile.name == "smoke":
+    if profile.base_name == "smoke":
         return {"nodes": (30, 40, 60), "readout": (5, 10, None)}
     return {"nodes": (250, 500, 1000), "readout": (25, 50, 100, 200, None)}
 

@@ -173,8 +173,10 @@ FACTORS: tuple[Factor, ...] = (
 
 
 def study_budget(profile: Profile) -> tuple[int, int]:
-    """Exploration realisations and windows per realisation of each level."""
-    return {"smoke": (2, 1), "quick": (3, 1)}.get(profile.name.removesuffix("-literal"), (8, 2))
+    """Exploration realisations and windows per realisation of each level (one window
+    with the fixed window draw, which has only one)."""
+    seeds, windows = {"smoke": (2, 1), "quick": (3, 1)}.get(profile.base_name, (8, 2))
+    return seeds, windows if profile.window_draw == "seeded" else 1
 
 
 def factor_study(

@@ -74,9 +74,9 @@ class ResultsLayout:
         """The JSON file of evaluation ``name``."""
         return self.base / "evaluation" / f"{name}.json"
 
-    def runs(self, group: str) -> Path:
-        """The folder of the saved runs of ``group`` (a hyperparameter source or a study)."""
-        return self.base / "evaluation" / "runs" / group
+    def runs(self, name: str) -> Path:
+        """The folder of the saved runs of evaluation ``name`` (one folder each)."""
+        return self.base / "evaluation" / "runs" / name
 
     def case_table(self, case: Case, source: str, n_windows: int = 1) -> Path:
         """Stem of one case's table (``.md``, ``.csv``, ``.json``)."""

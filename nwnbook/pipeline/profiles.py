@@ -106,6 +106,11 @@ class Profile:
         return replace(self, name=f"{self.name}-literal", window_draw="fixed", tuning_horizon=100)
 
     @property
+    def base_name(self) -> str:
+        """The built-in profile this one derives from (``quick`` for ``quick-literal``)."""
+        return self.name.removesuffix("-literal")
+
+    @property
     def objective_tag(self) -> str:
         """What the tuning objective depends on beyond the profile's budget, e.g.
         ``h500-seeded`` (part of every study's name, so that studies scored differently
@@ -155,12 +160,15 @@ class Profile:
         """The runs of ``case`` on realisations ``seeds``: :meth:`configure`, then each
         seed's network, electrodes and weights and, ``n_windows`` times per seed, a
         window of the series (:func:`nwnbook.task.windows.window_offsets` with the
-        profile's ``window_draw``). Seed-major order."""
+        profile's ``window_draw``: the autonomous window of window ``k`` of seed ``s``
+        starts at the same point of the series whatever the training length). Seed-major
+        order."""
         cfg = self.configure(case, params, horizon, base)
+        draw, m = self.window_draw, cfg.teacher_inputs
         return [
             replace(cfg.with_seed(s), series_offset=offset)
             for s in seeds
-            for offset in window_offsets(s, n_windows, self.window_draw)
+            for offset in window_offsets(s, n_windows, draw, teacher_inputs=m)
         ]
 
 

@@ -127,7 +127,8 @@ def run_cached(
     :data:`~nwnbook.pipeline.records.EVALUATION_FORMAT`, still matches its digest,
     holds exactly these run configurations and every run file it names is present and
     unchanged (unless ``force``); anything else is recomputed. Trajectories are saved
-    under ``layout.runs(source)``.
+    under ``layout.runs(name)``, one folder per evaluation, so that no two evaluations
+    share a run file.
     """
     path = layout.evaluation(name)
     if path.exists() and not force:
@@ -142,7 +143,7 @@ def run_cached(
         ):
             return cached
     wall0, cpu0 = time.perf_counter(), cpu_clock()
-    records = run_many(configs, workers=workers, progress=progress, save_dir=layout.runs(source))
+    records = run_many(configs, workers=workers, progress=progress, save_dir=layout.runs(name))
     wall, cpu = time.perf_counter() - wall0, cpu_clock() - cpu0
     ev = Evaluation(
         name=name,
@@ -183,9 +184,10 @@ def evaluate(
     """Evaluate one case on the profile's fresh evaluation realisations (T = 500 runs),
     each on ``n_windows`` seeded windows of the series (the profile's ``window_draw``).
 
-    Writes ``evaluation/<case>-<source>.json`` under the profile's results and each
-    run's trajectories under ``runs/<source>/`` (:class:`ResultsLayout`); a file with the
-    same run configurations is read back unless ``force``.
+    Writes ``evaluation/<case>-<source>.json`` (``<case>-<source>-w<n>.json`` with
+    ``n_windows`` = n > 1) under the profile's results and each run's trajectories under
+    ``runs/<that name>/`` (:class:`ResultsLayout`); a file with the same run
+    configurations is read back unless ``force``.
     """
     prof = get_profile(profile)
     params, base, origin = resolve_params(
@@ -245,8 +247,10 @@ def reproduce(
     ----------
     profile : str or Profile
         ``smoke``, ``quick`` or ``paper`` (:mod:`nwnbook.pipeline.profiles`), or a
-        :class:`~nwnbook.pipeline.profiles.Profile` of one's own (e.g. the paper's
-        literal protocol: ``window_draw="fixed"``, ``tuning_horizon=100``).
+        :class:`~nwnbook.pipeline.profiles.Profile` of one's own under a name of its own
+        (e.g. ``get_profile("quick").literal()``, the paper's protocol read literally,
+        which lives in ``<results>/quick-literal/``). With ``n_windows`` > 1 the table is
+        ``table1-w<n>``.
     workers : int, optional
         Local processes for tuning and evaluation (default: all CPUs).
     storage : str, optional
@@ -325,7 +329,10 @@ def reproduce(
         "sources": list(sources),
         "ridge_search": ridge_search or prof.ridge_search,
     }
-    table = write_tables(evaluations, layout.table1, meta)
+    stem = layout.table1
+    if prof.n_windows > 1:  # never overwrites the one-window table
+        stem = stem.with_name(f"{stem.name}-w{prof.n_windows}")
+    table = write_tables(evaluations, stem, meta)
     record = {
         "profile": prof.name,
         "table": table.name,

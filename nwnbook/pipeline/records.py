@@ -402,7 +402,7 @@ class Evaluation:
         for r in self.records:
             if r.file is None:
                 continue
-            path = layout.runs(self.source) / r.file
+            path = layout.runs(self.name) / r.file
             if not path.exists() or (r.file_sha256 and file_digest(path) != r.file_sha256):
                 bad.append(str(path))
         return bad
@@ -411,4 +411,4 @@ class Evaluation:
         """The saved trajectories of one of this evaluation's runs."""
         if record.file is None:
             raise NwnbookError(f"run {record.config.network_seed} of {self.name} was not saved")
-        return ExperimentResult.load(layout.runs(self.source) / record.file)
+        return ExperimentResult.load(layout.runs(self.name) / record.file)

@@ -81,7 +81,7 @@ def sweep(
             case,
             configs,
             layout,
-            source=f"{prefix}-{'defaults' if shared else field}",
+            source=f"{prefix}-{field}",
             params=params,
             workers=workers,
             progress=progress,
@@ -92,15 +92,18 @@ def sweep(
 def paired_effect(reference: Evaluation, other: Evaluation, metric: str) -> Stat:
     """Statistics of ``other - reference`` for ``metric``, run by run.
 
-    The two evaluations must hold the same realisations and windows in the same order
-    (as two values of one :func:`sweep` do); pairing removes the spread that both share
-    (network, electrodes, window), so the s.d. of the differences measures the factor.
+    The two evaluations must hold the same realisations and autonomous windows in the
+    same order (as two values of one :func:`sweep` do, even of the training length:
+    :mod:`nwnbook.task.windows` anchors the window, not the start of the run); pairing
+    removes the spread that both share (network, electrodes, window), so the s.d. of the
+    differences measures the factor.
     """
+    def where(r) -> tuple[int, int]:  # realisation and first autonomous step
+        return r.config.network_seed, r.config.series_offset + r.config.teacher_inputs
+
     pairs = list(zip(reference.records, other.records, strict=False))
     same = len(reference.records) == len(other.records) and all(
-        (a.config.network_seed, a.config.series_offset)
-        == (b.config.network_seed, b.config.series_offset)
-        for a, b in pairs
+        where(a) == where(b) for a, b in pairs
     )
     if not same:
         raise NwnbookError(

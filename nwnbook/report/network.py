@@ -221,8 +221,9 @@ def decay_readings(
     fine_dt : float
         Step after the drop (s).
     bound : numpy.ndarray, shape (m,), optional
-        The largest conductance (S) any network can have at those times with the
-        published constants (:func:`nwnbook.task.memory.conductance_decay_bound`);
+        The largest conductance (S) any network can have at those times after a drop
+        to 0 V with the published constants
+        (:func:`nwnbook.task.memory.conductance_decay_bound`);
         drawn on the same scale, against the first curve's settled value.
     paper_s : float
         The paper's decay time (s), dotted.
@@ -244,7 +245,7 @@ def decay_readings(
         t = np.arange(bound.size) * fine_dt
         keep = t <= window_s
         frac = np.minimum((bound[keep] - g0[-1]) / (before - g0[-1]), 1.0)
-        ax.plot(t[keep], frac, "k--", lw=1, label="bound, published constants")
+        ax.plot(t[keep], frac, "k--", lw=1, label="bound: drop to 0 V, published constants")
     ax.axvline(paper_s, color="0.4", ls=":", lw=1)
     ax.text(paper_s, 1.02, f" paper ≈ {paper_s:g} s", fontsize=8, color="0.3")
     ax.set(

@@ -120,8 +120,8 @@ class ExperimentConfig:
     series_offset : int
         Input steps of the series skipped before the washout starts: where on the
         attractor the run (washout, training, autonomous window) lies. 0 is the
-        paper's single fixed window; :func:`nwnbook.task.windows.window_offset` draws
-        one per realisation and window.
+        paper's single fixed window; :func:`nwnbook.task.windows.window_offsets` places
+        a seeded window per realisation.
     horizon : int
         Autonomous steps (>= ``long_window`` for the long-horizon metrics).
     score_window, long_window : int

@@ -13,8 +13,9 @@ solution), so every junction voltage is 0 and Eq. 1 decays every state at the sa
 rate ``eta b V_reset``, whatever the network, the electrodes or the drive before:
 :func:`state_decay_times` gives when the last junction leaves the on state and when it
 reaches zero, and :func:`conductance_decay_bound` the network conductance that no run
-can exceed after the drop. Those bounds, not the network, set the decay time of this
-model (0.1 s and 0.3 s with the published constants).
+can exceed after the drop. For a drop to 0 V those bounds, not the network, set the
+decay time of this model (0.1 s and 0.3 s with the published constants); a drop to a
+level between 0 and V_reset decays more slowly and is not covered by them.
 
 Examples
 --------
@@ -52,6 +53,7 @@ __all__ = [
     "state_decay_times",
 ]
 
+
 @dataclass(frozen=True)
 class Relaxation:
     """How the network relaxes after the drop: junction constants and the input level.
@@ -70,7 +72,15 @@ class Relaxation:
     off_level: float = 0.0
 
     def __post_init__(self) -> None:
-        check_real("off_level", self.off_level, low=0, unit="V")
+        v_reset = self.params.v_reset
+        check_real(
+            f"off_level (below v_reset = {v_reset} V)",
+            self.off_level,
+            0,
+            v_reset,
+            high_open=True,
+            unit="V",
+        )
 
 
 VARIANTS = {

@@ -236,7 +236,9 @@ def decorrelated_nrmse(y_true: np.ndarray, valid_steps: np.ndarray | int) -> np.
 
     It is below the mean predictor's ``s / (y_max - y_min)`` only when ``v > T / 2``:
     a bounded run that stays on the attractor beats predicting the mean over T = 500
-    only if it tracks the truth for more than 250 steps.
+    only if it tracks the truth for more than 250 steps. An idealisation: a real
+    prediction already errs while it is "valid" (up to the valid-time threshold) and
+    decorrelates gradually, so real runs score above this curve.
 
     Parameters
     ----------
