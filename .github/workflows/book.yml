@@ -3,10 +3,12 @@
 # main. The results are cached under a key made from the package's source, so a push
 # that changes only prose rebuilds the chapters from the cached results; a change to the
 # package recomputes everything. The timeout: `nwnbook reproduce --profile paper` took
-# 60.3 min from scratch on 2 cores (studies/results/2026-12-16-paper-profile-2.md), the
-# tests ~6 min and the chapters (chapter 7's network-size and readout runs included)
-# 3.5 min from those results: ~70 min, given twice that. Hosted runners with more cores
-# take less.
+# 60.3 min from scratch on 2 cores (studies/results/2026-12-16-paper-profile-2.md; the
+# bounded objective's 500-step tuning runs add ~10 %), the tests ~6 min, the chapters
+# 3.5 min from those results (chapter 7's network-size and readout runs included), and
+# chapter 8's factor studies at the paper budget ~30 min (8 realisations x 2 windows per
+# level, 12 levels): ~110 min, given ~twice that. Hosted runners with more cores take
+# less.
 name: book
 
 on:
@@ -26,7 +28,7 @@ concurrency:
 jobs:
   build:
     runs-on: ubuntu-latest
-    timeout-minutes: 150
+    timeout-minutes: 240
     steps:
       - uses: actions/checkout@v4
       - uses: actions/setup-python@v5
