@@ -2,15 +2,15 @@
 conductances at chosen steps, degree histograms, and the conductance decay after the
 drive is removed. They take model objects and simulated arrays; nothing is simulated here.
 
-=============================  =======================================  =======
-function                       draws                                    chapter
-=============================  =======================================  =======
-:func:`wire_drop`              the wires and junctions of a network     1
-:func:`conductance_snapshots`  junction conductances at chosen steps    1
-:func:`degree_histograms`      degree histograms of several networks    1
-:func:`conductance_decay`      drive and network conductance at a drop  2
-:func:`decay_readings`         the fall after a drop under each reading 2
-=============================  =======================================  =======
+=============================  ==========================================  =======
+function                       draws                                       chapter
+=============================  ==========================================  =======
+:func:`wire_drop`              the wires and junctions of a network        1
+:func:`conductance_snapshots`  junction conductances at chosen steps       1
+:func:`degree_histograms`      degree histograms of several networks       1
+:func:`conductance_decay`      drive and network conductance at a drop     2
+:func:`decay_readings`         the fall after a drop under each reading    2
+=============================  ==========================================  =======
 """
 
 from __future__ import annotations
