@@ -200,8 +200,26 @@ glue(
 # ```
 #
 # With the defaults and seeded windows VN τ = 21 scores {glue:text}`vn21-defaults` on
-# these realisations. The largest gain of a single factor is {glue:text}`best-factor`,
-# {glue:text}`best-effect`.
+# these realisations. The largest gain of a single factor here is
+# {glue:text}`best-factor`, {glue:text}`best-effect`.
+#
+# z-scoring divides the input by the series' standard deviation (0.26 at τ = 21), so at
+# the same α it drives the network about four times harder: that, not the
+# normalisation as such, is what makes those runs diverge, and it is a direction the
+# tuning of α covers anyway.
+#
+# The decisions rest on the same studies at the paper budget, 8 realisations × 2
+# windows per level (record `studies/results/2026-12-16-departures-paper-budget.md`,
+# `nwnbook departures --profile paper`): there, VN τ = 21 with the defaults scored
+# 0.813 ± 0.118, and no factor closed the gap to the paper's 0.8975 ± 0.0332. The
+# largest gain was the paper's $t_\mathrm{train} = 1000$, +0.025 ± 0.026 (not
+# significant); the reference example's 24 + 1 electrodes gave −0.014 ± 0.011, the
+# washout inside $t_\mathrm{train}$ +0.009 ± 0.030, a period of 0.2 s −0.053 ± 0.017,
+# and 474 readout nodes +0.002 ± 0.004. **Verdict:** none of the protocol choices the
+# paper leaves open explains the gap, so the defaults stay as they were and each
+# alternative stays an option. The spread over windows (s.d. 0.118) is nearly four
+# times the paper's spread over realisations (0.033), which is what a single fixed
+# window gives; the tuned result on fresh realisations is in the table at the top.
 #
 # ## Leaving the attractor: what the tuning rewards
 #
