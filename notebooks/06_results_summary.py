@@ -141,4 +141,5 @@ display(Markdown("\n".join(items)))
 # accuracy −1 and JS $\sqrt{\ln 2}$. The full tables, with train accuracy, floors and
 # valid prediction times, are in `results/<profile>/table1.md` and in the chapter on VN
 # and non-VN readouts; the [reproduction notes](../reproduction.md) list every
-# choice behind these numbers and discuss the gaps.
+# choice behind these numbers, and the chapter
+# [Departures from the paper](08_departures) measures each gap one factor at a time.
