@@ -142,4 +142,4 @@ display(Markdown("\n".join(items)))
 # valid prediction times, are in `results/<profile>/table1.md` and in the chapter on VN
 # and non-VN readouts; the [reproduction notes](../reproduction.md) list every
 # choice behind these numbers, and the chapter
-# [Departures from the paper](08_departures) measures each gap one factor at a time.
+# {doc}`Departures from the paper <08_departures>` measures each gap one factor at a time.
