@@ -26,7 +26,7 @@ import numpy as np
 from IPython.display import Markdown, display
 from myst_nb import glue
 
-from nwnbook import Record, Simulator, choose_electrodes, paper_network
+from nwnbook import choose_electrodes, paper_network
 from nwnbook.model import JunctionParams
 from nwnbook.report import figures
 from nwnbook.report.style import chapter_setup, glue_figure
@@ -34,6 +34,7 @@ from nwnbook.report.tables import markdown_table
 from nwnbook.task.memory import (
     VARIANTS,
     Relaxation,
+    all_on_conductance,
     conductance_decay_bound,
     decay_after_drive,
     mackey_glass_drive,
@@ -161,11 +162,7 @@ glue("bound-zero", f"{times['zero']:.2f}", display=False)
 curves = {"published: b = 10, drop to 0 V": run.after["published decay"]}
 curves |= {name: run.after[name] for name in ("b = 2.5", "b = 10, drop to 3.5 mV")}
 t = np.arange(run.after["published decay"].size) * run.fine_dt
-lam_on = np.full(net.n_edges, JunctionParams().lambda_max)
-probe = Simulator(net, inputs, ground, run.fine_dt, lambda0=lam_on).run(
-    np.zeros((1, len(inputs))), record=Record(nodes=None, network_conductance=True)
-)
-bound = conductance_decay_bound(t, probe.network_conductance[0], dt=run.fine_dt)
+bound = conductance_decay_bound(t, all_on_conductance(net, inputs, ground), dt=run.fine_dt)
 fig = figures.decay_readings(run.before[-1], curves, run.fine_dt, bound)
 glue_figure("fig-decay-readings", fig)
 rows, found = [], {}

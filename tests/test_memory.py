@@ -8,6 +8,7 @@ import pytest
 from nwnbook.model import JunctionParams, Record, Simulator, choose_electrodes, paper_network
 from nwnbook.task.memory import (
     Relaxation,
+    all_on_conductance,
     conductance_decay_bound,
     decay_after_drive,
     mackey_glass_drive,
@@ -56,14 +57,6 @@ def test_a_bad_relaxation_length_is_refused_by_name(decay):
         decay_after_drive(net, inputs, ground, np.zeros((10, 4)), 0.05, shown=5, off_s=0.0)
 
 
-def _all_on(net, inputs, ground, dt):
-
-    lam = np.full(net.n_edges, JunctionParams().lambda_max)
-    sim = Simulator(net, inputs, ground, dt, lambda0=lam)
-    run = sim.run(np.zeros((1, len(inputs))), record=Record(nodes=None, network_conductance=True))
-    return run.network_conductance[0]
-
-
 def test_the_published_constants_bring_every_state_back_within_0_1_and_0_3_s():
     times = state_decay_times()
     assert times["rate"] == pytest.approx(0.05)
@@ -86,7 +79,7 @@ def test_no_run_exceeds_the_conductance_bound_after_the_drop(decay):
     net, inputs, ground, run = decay
     g = run.after["published decay"]
     t = np.arange(g.size) * run.fine_dt
-    bound = conductance_decay_bound(t, _all_on(net, inputs, ground, run.fine_dt), dt=run.fine_dt)
+    bound = conductance_decay_bound(t, all_on_conductance(net, inputs, ground), dt=run.fine_dt)
     assert np.all(g <= bound * (1 + 1e-9))
     # No junction stays on after t_off, so the 99 % fall ends before the bound allows more.
     assert run.decay_times("published decay", (0.99,))[0] <= state_decay_times()["zero"]

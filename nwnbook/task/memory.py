@@ -47,6 +47,7 @@ __all__ = [
     "VARIANTS",
     "DecayRun",
     "Relaxation",
+    "all_on_conductance",
     "conductance_decay_bound",
     "decay_after_drive",
     "mackey_glass_drive",
@@ -218,6 +219,21 @@ def state_decay_times(params: JunctionParams | None = None) -> dict[str, float]:
         "off": (p.lambda_max - p.lambda_crit) / rate,
         "zero": p.lambda_max / rate,
     }
+
+
+def all_on_conductance(
+    network: NanowireNetwork,
+    inputs: np.ndarray,
+    ground: np.ndarray,
+    params: JunctionParams | None = None,
+) -> float:
+    """Network conductance (S) with every junction on (``lambda = lambda_max``): the
+    ``all_on`` of :func:`conductance_decay_bound`."""
+    p = params or JunctionParams()
+    lam = np.full(network.n_edges, p.lambda_max)
+    sim = Simulator(network, inputs, ground, 1.0, params=p, lambda0=lam)
+    record = Record(nodes=None, network_conductance=True)
+    return float(sim.run(np.zeros((1, len(inputs))), record=record).network_conductance[0])
 
 
 def conductance_decay_bound(
