@@ -109,6 +109,7 @@ def test_a_series_that_settles_to_a_constant_is_refused_before_simulating(monkey
             lambda: ExperimentConfig("nonvn", 18, n_nodes=40, n_inputs=4, horizon=10**11),
             "simulated steps",
         ),
+        (lambda: ExperimentConfig("vn", 18, t_train=10**7), "t_train=10,000,000"),
         (
             lambda: Simulator(
                 NanowireNetwork.from_adjacency(np.ones((3, 3)) - np.eye(3)), [0], [2], dt=0.1

@@ -211,10 +211,16 @@ class ExperimentConfig:
         steps = (self.teacher_inputs + self.horizon) * self.substeps
         readout = self.n_readout if self.method == "vn" else (self.nonvn_nodes or free)
         features = readout * self.substeps
-        size = "n_readout x n_virtual" if self.method == "vn" else "nonvn_nodes or free nodes"
+        size = (
+            f"n_readout={self.n_readout:,} x n_virtual={self.n_virtual}"
+            if self.method == "vn"
+            else f"nonvn_nodes={self.nonvn_nodes} or {free:,} free nodes"
+        )
         check_memory(
-            f"a run on n_nodes={self.n_nodes:,} with {steps:,} simulated steps ((teacher-"
-            f"forced inputs + horizon) x substeps) and {features:,} features ({size})",
+            f"a run on n_nodes={self.n_nodes:,} with {steps:,} simulated steps "
+            f"({self.teacher_inputs:,} teacher-forced inputs from t_train={self.t_train:,} "
+            f"and washout={self.washout:,}, + horizon={self.horizon:,}, x {self.substeps} "
+            f"substeps) and {features:,} features ({size})",
             8.0 * (steps * readout + self.t_train * features + min(features, self.t_train) ** 2)
             + 2 * BYTES_PER_WIRE * self.n_nodes,
         )
