@@ -98,6 +98,7 @@ def paired_effect(reference: Evaluation, other: Evaluation, metric: str) -> Stat
     removes the spread that both share (network, electrodes, window), so the s.d. of the
     differences measures the factor.
     """
+
     def where(r) -> tuple[int, int]:  # realisation and first autonomous step
         return r.config.network_seed, r.config.series_offset + r.config.teacher_inputs
 
