@@ -295,16 +295,14 @@ def _cmd_reproduce(args) -> int:
 
 
 def _cmd_departures(args) -> int:
-    from .pipeline.departures import FACTORS, effect_rows, factor_study, get_factor, write_effects
+    from .pipeline.departures import FACTORS, effect_rows, factor_studies, get_factor, write_effects
     from .pipeline.layout import ResultsLayout
 
     prof = _profile(args)
     layout = ResultsLayout(args.results, prof.name)
     factors = [get_factor(name) for name in args.factor] if args.factor else FACTORS
-    rows = []
-    for factor in factors:
-        levels = factor_study(prof, layout, factor, args.workers, progress=not args.quiet)
-        rows += effect_rows(factor, levels)
+    studies = factor_studies(prof, layout, factors, args.workers, progress=not args.quiet)
+    rows = [row for f in factors for row in effect_rows(f, studies[f.name])]
     path = write_effects(
         rows, layout.departures, {"profile": prof.name, "factors": [f.name for f in factors]}
     )

@@ -52,7 +52,7 @@ def case_record(case, profile, layout: ResultsLayout, storage) -> dict:
     # Each trial ran one run per tuning realisation it reached (a pruned one fewer).
     trial_steps = [
         len(t.user_attrs.get("accuracies", []))
-        * simulated_steps(profile.configure(case, trial_params(t), horizon=100))
+        * simulated_steps(profile.configure(case, trial_params(t), horizon=profile.tuning_horizon))
         for t in done
     ]
     out = {

@@ -8,7 +8,7 @@ import pytest
 
 from nwnbook.cli import main
 from nwnbook.errors import NwnbookError
-from nwnbook.pipeline.departures import FACTORS, effect_rows, factor_study, get_factor
+from nwnbook.pipeline.departures import FACTORS, effect_rows, factor_studies, get_factor
 from nwnbook.pipeline.layout import ResultsLayout
 from nwnbook.pipeline.profiles import get_profile
 from nwnbook.pipeline.runs import EXPLORATION_SEEDS
@@ -21,7 +21,7 @@ SMOKE = get_profile("smoke")
 @pytest.fixture(scope="module")
 def washout(tmp_path_factory):
     layout = ResultsLayout(tmp_path_factory.mktemp("results"), "smoke")
-    return layout, factor_study(SMOKE, layout, get_factor("washout"), workers=1)
+    return layout, factor_studies(SMOKE, layout, [get_factor("washout")], workers=1)["washout"]
 
 
 def test_a_factor_study_runs_on_exploration_realisations_each_on_its_own_window(washout):
@@ -64,8 +64,10 @@ def test_runs_on_other_realisations_cannot_be_paired(washout, tmp_path):
 def test_the_defaults_are_one_evaluation_shared_by_every_sweep_of_a_case(washout):
     layout, levels = washout
     assert levels[False].name == "departure-vn-tau21-defaults"
-    again = factor_study(SMOKE, layout, get_factor("normalisation"), workers=1)
-    assert again["centred"].reused and again["centred"].records == levels[False].records
+    again = factor_studies(SMOKE, layout, [get_factor("normalisation")], workers=1)
+    assert again["normalisation"]["centred"].reused and (
+        again["normalisation"]["centred"].records == levels[False].records
+    )
 
 
 def test_the_effect_table_has_a_row_per_level_and_effects_beside_the_reference(washout):

@@ -7,9 +7,13 @@ import json
 import numpy as np
 import pytest
 
+from nwnbook.errors import NwnbookError
+from nwnbook.pipeline.layout import ResultsLayout
+from nwnbook.pipeline.protocol import EvaluationPlan, run_cached
 from nwnbook.pipeline.records import RunRecord, Stat, Summary
-from nwnbook.pipeline.runs import EVALUATION_SEEDS, EXPLORATION_SEEDS, run_many
+from nwnbook.pipeline.runs import EVALUATION_SEEDS, EXPLORATION_SEEDS, iter_runs, run_many
 from nwnbook.pipeline.tables import write_table
+from nwnbook.task import Case
 from nwnbook.task.experiment import ExperimentConfig
 
 CFG = ExperimentConfig("nonvn", 18, n_nodes=40, n_inputs=4, t_train=100, washout=20, horizon=120)
@@ -58,7 +62,54 @@ def test_run_many_inline_matches_the_configurations():
     assert all(np.isfinite(r.score) for r in recs)
 
 
+def test_iter_runs_wants_one_save_folder_per_configuration(tmp_path):
+    with pytest.raises(NwnbookError, match="save_dir must be one folder or one per"):
+        next(iter_runs([CFG, CFG.with_seed(1)], workers=1, save_dir=[tmp_path]))
+
+
+def _plan(name: str, seeds: tuple[int, ...]) -> EvaluationPlan:
+    return EvaluationPlan(name, Case("nonvn", 18), tuple(CFG.with_seed(s) for s in seeds), "t")
+
+
+def test_evaluations_in_one_pool_hold_the_runs_each_would_have_alone(tmp_path):
+    pooled = run_cached(
+        [_plan("a", (1, 2)), _plan("b", (3,))], ResultsLayout(tmp_path, "p"), 2, False
+    )
+    alone = run_cached([_plan("b", (3,))], ResultsLayout(tmp_path, "q"), 1, False)[0]
+    a, b = pooled
+    assert [r.config.network_seed for r in a.records] == [1, 2]
+    assert b.records[0].metrics == alone.records[0].metrics
+    assert b.provenance["pooled_with"] == ["a"] and alone.provenance["pooled_with"] == []
+    layout = ResultsLayout(tmp_path, "p")
+    assert layout.runs("a").is_dir() and layout.runs("b").is_dir()
+
+
+def test_an_evaluation_asked_for_twice_in_one_call_runs_once(tmp_path):
+    twice = run_cached([_plan("a", (1,)), _plan("a", (1,))], ResultsLayout(tmp_path, "p"), 1, False)
+    assert twice[0] is twice[1]
+    again = run_cached([_plan("a", (1,))], ResultsLayout(tmp_path, "p"), 1, False)[0]
+    assert again.reused and again.records == twice[0].records
+
+
+def test_two_evaluations_of_one_name_with_different_runs_are_refused(tmp_path):
+    with pytest.raises(NwnbookError, match="two evaluations named 'a' hold different runs"):
+        run_cached([_plan("a", (1,)), _plan("a", (2,))], ResultsLayout(tmp_path, "p"), 1, False)
+
+
 def test_tables_are_written_as_csv_and_json(tmp_path):
     write_table([{"method": "vn", "accuracy": 0.9}], tmp_path / "t")
     assert json.loads((tmp_path / "t.json").read_text())[0]["method"] == "vn"
     assert (tmp_path / "t.csv").read_text().splitlines()[0] == "method,accuracy"
+
+
+def test_a_run_another_evaluation_holds_is_copied_not_run_again(tmp_path):
+    layout = ResultsLayout(tmp_path, "p")
+    first = run_cached([_plan("a", (1, 2))], layout, 1, False)[0]
+    wider = run_cached([_plan("b", (2, 3))], layout, 1, False)[0]
+    assert wider.provenance["runs_reused"] == 1
+    assert wider.records[0] == first.records[1]
+    assert not wider.damaged_runs(layout)  # the copied file sits in b's own folder
+
+
+def test_iter_runs_of_nothing_yields_nothing():
+    assert list(iter_runs([], workers=2)) == []

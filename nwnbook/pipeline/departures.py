@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -32,10 +33,10 @@ from ..errors import NwnbookError
 from ..task import Case
 from .layout import ResultsLayout
 from .profiles import Profile
+from .protocol import run_cached
 from .provenance import provenance
-from .records import Evaluation
 from .runs import EXPLORATION_SEEDS
-from .sweeps import paired_effect, sweep
+from .sweeps import paired_effect, sweep_plans
 from .tables import METHOD_LABEL, write_table
 
 __all__ = [
@@ -43,7 +44,7 @@ __all__ = [
     "FACTORS",
     "Factor",
     "effect_rows",
-    "factor_study",
+    "factor_studies",
     "get_factor",
     "study_budget",
     "write_effects",
@@ -179,34 +180,37 @@ def study_budget(profile: Profile) -> tuple[int, int]:
     return seeds, windows if profile.window_draw == "seeded" else 1
 
 
-def factor_study(
+def factor_studies(
     profile: Profile,
     layout: ResultsLayout,
-    factor: Factor,
+    factors: Sequence[Factor] = FACTORS,
     workers: int | None = None,
     progress: bool = False,
-) -> dict:
-    """Evaluations of ``factor``'s levels on the profile's exploration budget.
+) -> dict[str, dict]:
+    """Evaluations of each factor's levels on the profile's exploration budget
+    (:func:`study_budget`), the runs of every factor in one pool of workers.
 
     Returns
     -------
     dict
-        ``{level: Evaluation}``, the reference level first.
+        ``{factor name: {level: Evaluation}}``, each factor's reference level first.
     """
     n_seeds, n_windows = study_budget(profile)
-    out: dict[object, Evaluation] = sweep(
-        profile,
-        layout,
-        factor.case,
-        factor.field,
-        factor.levels_for(profile),
-        EXPLORATION_SEEDS[:n_seeds],
-        "departure",
-        n_windows=n_windows,
-        workers=workers,
-        progress=progress,
-    )
-    return out
+    plans = {
+        f.name: sweep_plans(
+            profile,
+            f.case,
+            f.field,
+            f.levels_for(profile),
+            EXPLORATION_SEEDS[:n_seeds],
+            "departure",
+            n_windows=n_windows,
+        )
+        for f in factors
+    }
+    flat = [plan for levels in plans.values() for plan in levels.values()]
+    evaluations = iter(run_cached(flat, layout, workers=workers, progress=progress))
+    return {name: {level: next(evaluations) for level in levels} for name, levels in plans.items()}
 
 
 def get_factor(name: str) -> Factor:

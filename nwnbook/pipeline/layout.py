@@ -70,13 +70,18 @@ class ResultsLayout:
         """The default Optuna storage of the profile."""
         return self.base / "optuna.journal"
 
+    @property
+    def evaluations(self) -> Path:
+        """The folder of the profile's evaluation files."""
+        return self.base / "evaluation"
+
     def evaluation(self, name: str) -> Path:
         """The JSON file of evaluation ``name``."""
-        return self.base / "evaluation" / f"{name}.json"
+        return self.evaluations / f"{name}.json"
 
     def runs(self, name: str) -> Path:
         """The folder of the saved runs of evaluation ``name`` (one folder each)."""
-        return self.base / "evaluation" / "runs" / name
+        return self.evaluations / "runs" / name
 
     def case_table(self, case: Case, source: str, n_windows: int = 1) -> Path:
         """Stem of one case's table (``.md``, ``.csv``, ``.json``)."""

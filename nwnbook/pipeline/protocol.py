@@ -23,7 +23,10 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import time
+from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import NwnbookError
@@ -31,13 +34,15 @@ from ..task import CASES, Case, ExperimentConfig
 from .layout import ResultsLayout, evaluation_name
 from .profiles import Profile, get_profile
 from .provenance import cpu_clock, provenance
-from .records import Evaluation, Summary
-from .runs import EVALUATION_SEEDS, run_many
+from .records import Evaluation, RunRecord, Summary
+from .runs import EVALUATION_SEEDS, iter_runs
 from .tables import write_tables
 
 __all__ = [
     "SOURCES",
+    "EvaluationPlan",
     "evaluate",
+    "evaluation_plan",
     "load_evaluation",
     "reproduce",
     "resolve_params",
@@ -108,64 +113,173 @@ def resolve_params(
     return params, "default", origin
 
 
+@dataclass(frozen=True)
+class EvaluationPlan:
+    """What an evaluation will run, before it runs: its ``name``, ``case``, run
+    ``configs``, and what its record says about them (``source``, ``origin``, the
+    ``params`` that override the ``base`` preset)."""
+
+    name: str
+    case: Case
+    configs: tuple[ExperimentConfig, ...]
+    source: str
+    origin: dict | None = None
+    params: dict | None = None
+    base: str = "default"
+
+
+def _reusable(plan: EvaluationPlan, layout: ResultsLayout) -> Evaluation | None:
+    path = layout.evaluation(plan.name)
+    if not path.exists():
+        return None
+    try:
+        cached = Evaluation.load(path)  # another format, damaged or edited: recompute
+    except NwnbookError:
+        return None
+    if cached.configs != list(plan.configs) or cached.damaged_runs(layout):
+        return None
+    return cached
+
+
+def _saved_runs(layout: ResultsLayout) -> dict[ExperimentConfig, tuple[RunRecord, Path]]:
+    """Every intact saved run of the profile's evaluations, by configuration."""
+    out: dict[ExperimentConfig, tuple[RunRecord, Path]] = {}
+    for path in sorted(layout.evaluations.glob("*.json")):
+        try:
+            ev = Evaluation.load(path)
+        except NwnbookError:
+            continue
+        if ev.damaged_runs(layout):
+            continue
+        for r in ev.records:
+            if r.file is not None:
+                out.setdefault(r.config, (r, layout.runs(ev.name) / r.file))
+    return out
+
+
+def _copy_run(saved: tuple[RunRecord, Path], folder: Path) -> RunRecord:
+    record, path = saved
+    if path.parent != folder:  # a run of the evaluation being redone stays where it is
+        folder.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(path, folder / path.name)
+    return record
+
+
 def run_cached(
-    name: str,
-    case: Case,
-    configs: list[ExperimentConfig],
+    plans: Sequence[EvaluationPlan],
     layout: ResultsLayout,
-    source: str,
-    origin: dict | None = None,
-    params: dict | None = None,
-    base: str = "default",
     workers: int | None = None,
     progress: bool = True,
     force: bool = False,
-) -> Evaluation:
-    """Run ``configs`` and save them as evaluation ``name``, or read it back.
+) -> list[Evaluation]:
+    """Run each plan and save it as evaluation ``plan.name``, or read it back; one
+    :class:`Evaluation` per plan, in order.
 
     An existing file is reused when it has this
     :data:`~nwnbook.pipeline.records.EVALUATION_FORMAT`, still matches its digest,
-    holds exactly these run configurations and every run file it names is present and
-    unchanged (unless ``force``); anything else is recomputed. Trajectories are saved
-    under ``layout.runs(name)``, one folder per evaluation, so that no two evaluations
-    share a run file.
+    holds exactly the plan's run configurations and every run file it names is present
+    and unchanged (unless ``force``); anything else is recomputed. The runs of all the
+    plans still to do share one pool of workers (no worker idles at the end of one
+    evaluation while the next waits), and each evaluation is saved as soon as its last
+    run is done. Trajectories are saved under ``layout.runs(name)``, one folder per
+    evaluation, so that no two evaluations share a run file. Plans of the same name
+    must hold the same runs (a sweep's shared defaults); they are run once. A run
+    that another evaluation of the profile already holds, with the same configuration
+    and an intact file, is copied rather than run again (``runs_reused`` counts them):
+    a second window per realisation adds only the new windows' runs.
+
+    An evaluation's ``wall_s`` is the wall time from the previous evaluation's last run
+    (or the start) to its own; ``pooled_with`` names the evaluations that shared the
+    pool.
     """
-    path = layout.evaluation(name)
-    if path.exists() and not force:
-        try:
-            cached = Evaluation.load(path)  # another format, damaged or edited: recompute
-        except NwnbookError:
-            cached = None
-        if (
-            cached is not None
-            and cached.configs == list(configs)
-            and not cached.damaged_runs(layout)
-        ):
-            return cached
-    wall0, cpu0 = time.perf_counter(), cpu_clock()
-    records = run_many(configs, workers=workers, progress=progress, save_dir=layout.runs(name))
-    wall, cpu = time.perf_counter() - wall0, cpu_clock() - cpu0
+    unique: dict[str, EvaluationPlan] = {}
+    for plan in plans:
+        seen = unique.setdefault(plan.name, plan)
+        if seen.configs != plan.configs:
+            raise NwnbookError(
+                f"two evaluations named {plan.name!r} hold different runs; name them apart"
+            )
+    done = {} if force else {n: _reusable(p, layout) for n, p in unique.items()}
+    todo = [p for n, p in unique.items() if done.get(n) is None]
+    known = {} if force or not todo else _saved_runs(layout)
+    new = [(c, layout.runs(p.name)) for p in todo for c in p.configs if c not in known]
+    runs = iter_runs(
+        [c for c, _ in new], workers=workers, progress=progress, save_dir=[d for _, d in new]
+    )
+    names = [p.name for p in todo]
+    last, cpu_last = time.perf_counter(), cpu_clock()
+    for plan in todo:
+        records = [
+            _copy_run(known[c], layout.runs(plan.name)) if c in known else next(runs)
+            for c in plan.configs
+        ]
+        now, cpu_now = time.perf_counter(), cpu_clock()
+        done[plan.name] = _save(
+            plan,
+            records,
+            layout,
+            wall_s=now - last,
+            cpu_s=cpu_now - cpu_last,
+            pooled_with=[n for n in names if n != plan.name],
+            runs_reused=sum(c in known for c in plan.configs),
+        )
+        last, cpu_last = now, cpu_now
+    next(runs, None)  # lets the pool close and join
+    return [done[p.name] for p in plans]
+
+
+def _save(plan: EvaluationPlan, records: list, layout: ResultsLayout, **cost) -> Evaluation:
     ev = Evaluation(
-        name=name,
-        case=case,
-        source=source,
-        origin=origin or {"source": source},
-        params=params or {},
-        base_preset=base,
+        name=plan.name,
+        case=plan.case,
+        source=plan.source,
+        origin=plan.origin or {"source": plan.source},
+        params=plan.params or {},
+        base_preset=plan.base,
         profile=layout.profile,
-        seeds=list(dict.fromkeys(c.network_seed for c in configs)),
+        seeds=list(dict.fromkeys(c.network_seed for c in plan.configs)),
         records=records,
         summary=Summary.of(records),
         provenance=provenance(
-            {"evaluation": name, "source": source, "profile": layout.profile},
-            wall_s=wall,
-            cpu_s=cpu,
+            {"evaluation": plan.name, "source": plan.source, "profile": layout.profile},
             run_cpu_s_total=float(sum(r.cpu_s for r in records)),
+            **cost,
         ),
         reused=False,
     )
-    ev.save(path)
+    ev.save(layout.evaluation(plan.name))
     return ev
+
+
+def evaluation_plan(
+    case: Case,
+    profile: str | Profile = "quick",
+    source: str = "best",
+    storage: str | None = None,
+    study: str | None = None,
+    space: str | None = None,
+    results: str | Path = "results",
+    ridge_search: str | None = None,
+) -> EvaluationPlan:
+    """The runs of one case's evaluation: the hyperparameters from ``source``
+    (:func:`resolve_params`) on the profile's fresh evaluation realisations (T = 500
+    runs), each on ``n_windows`` seeded windows of the series (the profile's
+    ``window_draw``), named ``<case>-<source>`` (``-w<n>`` with ``n_windows`` = n > 1)."""
+    prof = get_profile(profile)
+    params, base, origin = resolve_params(
+        case, profile, source, storage, study, space, results, ridge_search
+    )
+    seeds = EVALUATION_SEEDS[: prof.n_eval_seeds]
+    configs = prof.realisations(case, seeds, params, 500, base, n_windows=prof.n_windows)
+    return EvaluationPlan(
+        evaluation_name(case, source, prof.n_windows),
+        case,
+        tuple(configs),
+        source,
+        origin=origin,
+        params=params,
+        base=base,
+    )
 
 
 def evaluate(
@@ -181,33 +295,15 @@ def evaluate(
     force: bool = False,
     ridge_search: str | None = None,
 ) -> Evaluation:
-    """Evaluate one case on the profile's fresh evaluation realisations (T = 500 runs),
-    each on ``n_windows`` seeded windows of the series (the profile's ``window_draw``).
+    """Run (or read back) the evaluation of :func:`evaluation_plan`.
 
-    Writes ``evaluation/<case>-<source>.json`` (``<case>-<source>-w<n>.json`` with
-    ``n_windows`` = n > 1) under the profile's results and each run's trajectories under
-    ``runs/<that name>/`` (:class:`ResultsLayout`); a file with the same run
-    configurations is read back unless ``force``.
+    Writes ``evaluation/<name>.json`` under the profile's results and each run's
+    trajectories under ``runs/<name>/`` (:class:`ResultsLayout`); a file with the same
+    run configurations is read back unless ``force``.
     """
-    prof = get_profile(profile)
-    params, base, origin = resolve_params(
-        case, profile, source, storage, study, space, results, ridge_search
-    )
-    seeds = EVALUATION_SEEDS[: prof.n_eval_seeds]
-    configs = prof.realisations(case, seeds, params, 500, base, n_windows=prof.n_windows)
-    return run_cached(
-        evaluation_name(case, source, prof.n_windows),
-        case,
-        configs,
-        ResultsLayout(results, prof.name),
-        source,
-        origin=origin,
-        params=params,
-        base=base,
-        workers=workers,
-        progress=progress,
-        force=force,
-    )
+    plan = evaluation_plan(case, profile, source, storage, study, space, results, ridge_search)
+    layout = ResultsLayout(results, get_profile(profile).name)
+    return run_cached([plan], layout, workers=workers, progress=progress, force=force)[0]
 
 
 def load_evaluation(
@@ -296,28 +392,22 @@ def reproduce(
                     "best_tuning_accuracy": summary["best_value"],
                 }
             )
-        for source in sources:
-            t0, c0 = time.perf_counter(), cpu_clock()
-            ev = evaluate(
-                case,
-                prof,
-                source,
-                storage=storage,
-                workers=n,
-                results=results,
-                progress=progress,
-                ridge_search=ridge_search,
-            )
-            evaluations.append(ev)
-            steps.append(
-                {
-                    "step": f"evaluate {case.slug} {source}",
-                    "wall_s": time.perf_counter() - t0,
-                    "cpu_s": cpu_clock() - c0,
-                    "reused": ev.reused,
-                    "computed_wall_s": ev.provenance["wall_s"],
-                }
-            )
+        t0, c0 = time.perf_counter(), cpu_clock()
+        plans = [
+            evaluation_plan(case, prof, source, storage, results=results, ridge_search=ridge_search)
+            for source in sources
+        ]
+        case_evaluations = run_cached(plans, layout, workers=n, progress=progress)
+        evaluations += case_evaluations
+        steps.append(
+            {
+                "step": f"evaluate {case.slug} {' + '.join(sources)}",
+                "wall_s": time.perf_counter() - t0,
+                "cpu_s": cpu_clock() - c0,
+                "reused": all(ev.reused for ev in case_evaluations),
+                "computed_wall_s": sum(ev.provenance["wall_s"] for ev in case_evaluations),
+            }
+        )
     meta = {
         "profile": prof.name,
         "protocol": {

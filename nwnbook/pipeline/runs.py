@@ -15,16 +15,17 @@ for these solves).
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 
+from ..errors import NwnbookError
 from ..task import ExperimentConfig, run_experiment
 from .layout import run_file
 from .provenance import provenance
 from .records import RunRecord, file_digest
 from .workers import die_with_parent, spawn_context, worker_count
 
-__all__ = ["EVALUATION_SEEDS", "EXPLORATION_SEEDS", "run_many"]
+__all__ = ["EVALUATION_SEEDS", "EXPLORATION_SEEDS", "iter_runs", "run_many"]
 
 EXPLORATION_SEEDS = tuple(range(100, 200))
 """Realisations for choosing defaults by hand (never reported)."""
@@ -47,13 +48,15 @@ def _worker(job: tuple[ExperimentConfig, str | None]) -> RunRecord:
     return RunRecord.of(result, cpu_s=cpu, file=name, file_sha256=file_digest(path))
 
 
-def run_many(
+def iter_runs(
     configs: Sequence[ExperimentConfig],
     workers: int | None = None,
     progress: bool = True,
-    save_dir: str | Path | None = None,
-) -> list[RunRecord]:
-    """Run every configuration; one :class:`RunRecord` each, in order.
+    save_dir: str | Path | Sequence[str | Path | None] | None = None,
+) -> Iterator[RunRecord]:
+    """Run every configuration and yield one :class:`RunRecord` each, in order, as soon
+    as it and every run before it are done (so a caller can keep what is finished when
+    a long batch is interrupted).
 
     Parameters
     ----------
@@ -61,37 +64,57 @@ def run_many(
     workers : int, optional
         Processes (default: the number of CPUs), at most ``len(configs)`` and the CPUs
         (:func:`~nwnbook.pipeline.workers.worker_count`); 1 runs inline. Workers die
-        with this process.
+        with this process. Runs are handed out one at a time, so runs of different
+        lengths share the workers evenly.
     progress : bool
         tqdm bar over the runs.
-    save_dir : path, optional
+    save_dir : path or sequence of paths, optional
         Also save each run's trajectories and record there
-        (:func:`~nwnbook.pipeline.layout.run_file`, ``.npz``).
+        (:func:`~nwnbook.pipeline.layout.run_file`, ``.npz``): one folder for every run,
+        or one per configuration (``None`` for a run not to save).
     """
     from tqdm import tqdm
 
     configs = list(configs)
-    n = worker_count(workers, len(configs))
-    if save_dir is not None:
-        Path(save_dir).mkdir(parents=True, exist_ok=True)
-    jobs = [(c, None if save_dir is None else str(save_dir)) for c in configs]
-    bar = tqdm(total=len(configs), disable=not progress, desc="runs", unit="run")
-    out: list[RunRecord] = []
-    if n == 1:
-        for job in jobs:
-            out.append(_worker(job))
-            bar.update(1)
+    if not configs:
+        return
+    if save_dir is None or isinstance(save_dir, str | Path):
+        dirs = [save_dir] * len(configs)
     else:
+        dirs = list(save_dir)
+        if len(dirs) != len(configs):
+            raise NwnbookError(
+                f"save_dir must be one folder or one per configuration ({len(configs)}); "
+                f"got {len(dirs)}"
+            )
+    for d in set(dirs) - {None}:
+        Path(d).mkdir(parents=True, exist_ok=True)
+    jobs = [(c, None if d is None else str(d)) for c, d in zip(configs, dirs, strict=True)]
+    n = worker_count(workers, len(configs))
+    with tqdm(total=len(configs), disable=not progress, desc="runs", unit="run") as bar:
+        if n == 1:
+            for job in jobs:
+                yield _worker(job)
+                bar.update(1)
+            return
         pool = spawn_context().Pool(n, initializer=die_with_parent)
         try:
             for rec in pool.imap(_worker, jobs):
-                out.append(rec)
                 bar.update(1)
+                yield rec
             pool.close()
         except BaseException:
             pool.terminate()
             raise
         finally:
             pool.join()
-    bar.close()
-    return out
+
+
+def run_many(
+    configs: Sequence[ExperimentConfig],
+    workers: int | None = None,
+    progress: bool = True,
+    save_dir: str | Path | Sequence[str | Path | None] | None = None,
+) -> list[RunRecord]:
+    """Every run of :func:`iter_runs` (same parameters), as a list in order."""
+    return list(iter_runs(configs, workers, progress, save_dir))

@@ -1,7 +1,7 @@
 """One factor at a time: a case's runs at each value of one configuration field.
 
-A sweep is a set of evaluations (:func:`nwnbook.pipeline.protocol.run_cached`), one per
-value, on the same realisations and the same windows of the series
+A sweep is a set of evaluations (:func:`nwnbook.pipeline.protocol.run_cached`, in one
+pool of workers), one per value, on the same realisations and the same windows of the series
 (:meth:`~nwnbook.pipeline.profiles.Profile.realisations`), so that two values can be
 compared run by run (:func:`paired_effect`). Evaluations are named
 ``<prefix>-<case>-<field>-<value>`` (``<prefix>-<case>-defaults`` for the default value,
@@ -20,14 +20,43 @@ from ..errors import NwnbookError
 from ..task import Case
 from .layout import ResultsLayout
 from .profiles import Profile
-from .protocol import run_cached
+from .protocol import EvaluationPlan, run_cached
 from .records import Evaluation, Stat
 
-__all__ = ["paired_effect", "sweep"]
+__all__ = ["paired_effect", "sweep", "sweep_plans"]
 
 
 def _slug(value) -> str:
     return "all" if value is None else str(value).lower()
+
+
+def sweep_plans(
+    profile: Profile,
+    case: Case,
+    field: str,
+    values: Sequence,
+    seeds: Sequence[int],
+    prefix: str,
+    n_windows: int = 1,
+    base: dict | None = None,
+) -> dict:
+    """The evaluations of :func:`sweep`, before they run: ``{value: EvaluationPlan}``."""
+    out = {}
+    default = getattr(profile.configure(case, base), field)
+    for value in values:
+        params = {**(base or {}), field: value}
+        configs = profile.realisations(case, seeds, params, 500, n_windows=n_windows)
+        # The default value's runs are one evaluation, whichever sweep asks for them.
+        shared = value == default and not base
+        what = "defaults" if shared else f"{field}-{_slug(value)}"
+        out[value] = EvaluationPlan(
+            f"{prefix}-{case.slug}-{what}",
+            case,
+            tuple(configs),
+            source=f"{prefix}-{field}",
+            params=params,
+        )
+    return out
 
 
 def sweep(
@@ -43,7 +72,8 @@ def sweep(
     workers: int | None = None,
     progress: bool = False,
 ) -> dict:
-    """Evaluations of ``case`` at each value of ``field`` (the profile's defaults otherwise).
+    """Evaluations of ``case`` at each value of ``field`` (the profile's defaults otherwise),
+    all in one pool of workers (:func:`~nwnbook.pipeline.protocol.run_cached`).
 
     Parameters
     ----------
@@ -68,25 +98,9 @@ def sweep(
     dict
         ``{value: Evaluation}`` in the order of ``values``.
     """
-    out = {}
-    default = getattr(profile.configure(case, base), field)
-    for value in values:
-        params = {**(base or {}), field: value}
-        configs = profile.realisations(case, seeds, params, 500, n_windows=n_windows)
-        # The default value's runs are one evaluation, whichever sweep asks for them.
-        shared = value == default and not base
-        what = "defaults" if shared else f"{field}-{_slug(value)}"
-        out[value] = run_cached(
-            f"{prefix}-{case.slug}-{what}",
-            case,
-            configs,
-            layout,
-            source=f"{prefix}-{field}",
-            params=params,
-            workers=workers,
-            progress=progress,
-        )
-    return out
+    plans = sweep_plans(profile, case, field, values, seeds, prefix, n_windows, base)
+    evaluations = run_cached(list(plans.values()), layout, workers=workers, progress=progress)
+    return dict(zip(plans, evaluations, strict=True))
 
 
 def paired_effect(reference: Evaluation, other: Evaluation, metric: str) -> Stat:

@@ -7,6 +7,7 @@ function                         draws                                       cha
 :func:`window_ranges`            score-window range over many windows        8
 :func:`factor_effects`           paired effect of every factor level         8
 :func:`long_horizon_error`       NRMSE T=500 against valid time, per run     8
+:func:`bounded_odds`             chance that n runs all stay bounded         8
 ===============================  ==========================================  =======
 """
 
@@ -18,11 +19,12 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..pipeline.rates import all_bounded
 from ..pipeline.records import Evaluation
 from ..task import Case
 from .style import case_label
 
-__all__ = ["factor_effects", "long_horizon_error", "window_ranges"]
+__all__ = ["bounded_odds", "factor_effects", "long_horizon_error", "window_ranges"]
 
 
 def window_ranges(ratios: Mapping[str, np.ndarray], fixed: Mapping[str, float]) -> Figure:
@@ -115,4 +117,36 @@ def long_horizon_error(
         ylim=(0, None),
     )
     ax.legend(fontsize=8, loc="lower left")
+    return fig
+
+
+def bounded_odds(
+    runs: Mapping[str, int], measured: tuple[float, float, float], p_max: float = 0.4
+) -> Figure:
+    """Chance that every one of ``n`` runs stays bounded, :math:`(1 - p)^n`, against the
+    per-run divergence rate ``p``, with a measured rate and its interval shaded.
+
+    Parameters
+    ----------
+    runs : mapping of str to int
+        Label to a number of runs (a tuning trial's, an evaluation's, ...).
+    measured : tuple of float
+        ``(rate, low, high)`` (:func:`nwnbook.pipeline.rates.rate_interval`).
+    p_max : float
+        Right end of the rate axis.
+    """
+    p = np.linspace(0, p_max, 401)
+    fig, ax = plt.subplots(figsize=(6.5, 3.4), constrained_layout=True)
+    for label, n in runs.items():
+        ax.plot(p, all_bounded(p, n), lw=1.6, label=f"{label} ({n} runs)")
+    rate, low, high = measured
+    ax.axvspan(low, min(high, p_max), color="0.85", label="measured rate, 95 % interval")
+    ax.axvline(rate, color="0.3", ls="--", lw=1.2, label=f"measured rate {rate:.3f}")
+    ax.set(
+        xlabel="per-run divergence rate p",
+        ylabel="P(all runs bounded)",
+        xlim=(0, p_max),
+        ylim=(0, 1.02),
+    )
+    ax.legend(fontsize=8)
     return fig

@@ -17,7 +17,7 @@ module lists its own):
 
 from __future__ import annotations
 
-from .departures import factor_effects, long_horizon_error, window_ranges
+from .departures import bounded_odds, factor_effects, long_horizon_error, window_ranges
 from .network import (
     conductance_decay,
     conductance_snapshots,
@@ -40,6 +40,7 @@ __all__ = [
     "accuracy_against_readout",
     "accuracy_against_size",
     "accuracy_by_case",
+    "bounded_odds",
     "conductance_decay",
     "conductance_snapshots",
     "decay_readings",
