@@ -20,6 +20,7 @@ parts:
       - file: notebooks/05_tuning
   - caption: Beyond the paper
     chapters:
+      - file: notebooks/09_baselines
       - file: notebooks/07_open_questions
       - file: notebooks/08_departures
   - caption: Reproducibility

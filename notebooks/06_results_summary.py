@@ -32,7 +32,7 @@ from nwnbook.pipeline.tables import format_pm
 from nwnbook.report import figures
 from nwnbook.report.style import case_label, chapter_setup, glue_budget, glue_figure
 from nwnbook.report.tables import markdown_table
-from nwnbook.task.paper import CASES, PAPER_LONG_HORIZON, PAPER_TABLE1
+from nwnbook.task.paper import BASELINE_CASES, CASES, PAPER_LONG_HORIZON, PAPER_TABLE1
 
 PROFILE, LAYOUT = chapter_setup()
 glue_budget(PROFILE)
@@ -62,16 +62,17 @@ print(f"this build   {info['date']} at commit {info['git_commit']}")
 
 # %% tags=["hide-input"]
 def paper(case, key: str) -> str:
-    return format_pm(*{**PAPER_TABLE1[case], **PAPER_LONG_HORIZON[case]}[key], 3)
+    values = {**PAPER_TABLE1.get(case, {}), **PAPER_LONG_HORIZON.get(case, {})}
+    return format_pm(*values[key], 3) if key in values else "–"
 
 
 evaluations = {
     (c, src): load_evaluation(c, PROFILE.name, src, results=LAYOUT.root)
-    for c in CASES
+    for c in CASES + BASELINE_CASES
     for src in ("best", "default")
 }
 short, long = [], []
-for c in CASES:
+for c in CASES + BASELINE_CASES:
     best, default = evaluations[(c, "best")].summary, evaluations[(c, "default")].summary
     short.append(
         [
@@ -107,6 +108,11 @@ glue_figure("fig-summary", figures.paper_comparison([evaluations[(c, "best")] fo
 # The paper (black) and this build (red, tuned hyperparameters), mean ± s.d. over
 # realisations; grey: the JS distance between two unrelated true windows.
 # ```
+#
+# The last six rows of each table are software baselines the paper does not run: an
+# echo state network of the network's size and the NG-RC with linear + quadratic and
+# linear + cubic features, tuned with the same budget and evaluated on the same windows
+# ({doc}`How good is good? <09_baselines>`).
 
 # %% [markdown]
 # ## Where this build differs from the paper

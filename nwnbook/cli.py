@@ -191,6 +191,13 @@ _OVERRIDES = {
     "network_seed": int,
     "electrode_seed": int,
     "weight_seed": int,
+    "esn_units": int,
+    "esn_radius": float,
+    "esn_leak": float,
+    "esn_density": float,
+    "esn_bias": float,
+    "nvar_delays": int,
+    "nvar_stride": int,
 }
 
 
@@ -354,7 +361,16 @@ def _protocol_args(
 
 
 def _case_args(p: argparse.ArgumentParser, required: bool = False) -> None:
-    p.add_argument("--method", choices=["nonvn", "vn"], required=required, default="nonvn")
+    from .task.experiment import METHODS
+
+    p.add_argument(
+        "--method",
+        choices=METHODS,
+        required=required,
+        default="nonvn",
+        help="the paper's readouts (nonvn, vn) or a software baseline: esn, nvar "
+        "(NG-RC, linear + quadratic), nvar3 (linear + cubic); default nonvn",
+    )
     p.add_argument(
         "--tau",
         type=_positive_int,
@@ -458,7 +474,10 @@ def build_parser() -> argparse.ArgumentParser:
     _protocol_args(p)
     p.set_defaults(func=_cmd_evaluate)
 
-    p = sub.add_parser("reproduce", help="tune, evaluate and tabulate all four cases (idempotent)")
+    p = sub.add_parser(
+        "reproduce",
+        help="tune, evaluate and tabulate the four cases and the baselines (idempotent)",
+    )
     p.add_argument(
         "--params",
         nargs="+",

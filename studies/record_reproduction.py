@@ -21,7 +21,7 @@ from nwnbook.pipeline.layout import ResultsLayout
 from nwnbook.pipeline.profiles import get_profile
 from nwnbook.pipeline.protocol import load_evaluation
 from nwnbook.pipeline.tuning import make_storage, study_name, trial_params
-from nwnbook.task.paper import CASES
+from nwnbook.task.paper import BASELINE_CASES, CASES
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -118,7 +118,7 @@ def main() -> None:
             "markdown": relative(layout.table1.with_suffix(".md")),
             "json": relative(layout.table1.with_suffix(".json")),
         },
-        "cases": [case_record(c, profile, layout, storage) for c in CASES],
+        "cases": [case_record(c, profile, layout, storage) for c in CASES + BASELINE_CASES],
     }
     out = Path(args.out)
     text = json.dumps(record, indent=2).replace(str(REPO) + "/", "")

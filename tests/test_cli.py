@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 import numpy as np
+import pytest
 
 from nwnbook.cli import main
 from nwnbook.model.laplacian import kcl_residual
@@ -133,6 +134,16 @@ def test_predict_accepts_any_mackey_glass_delay(capsys):
     assert main([*args, "--horizon", "100", "--json", "--quiet"]) == 0
     rec = json.loads(capsys.readouterr().out)
     assert rec["config"]["series"]["tau"] == 17 and "accuracy_100" in rec["metrics"]
+
+
+@pytest.mark.parametrize("method", ["esn", "nvar", "nvar3"])
+def test_predict_runs_a_baseline_with_the_same_record(method, tmp_path, capsys):
+    out = tmp_path / f"{method}.npz"
+    args = ["predict", "--method", method, "--tau", "18", "--seed", "0", "--json", "--quiet"]
+    assert main([*args, "--out", str(out)]) == 0
+    rec = json.loads(capsys.readouterr().out)
+    assert rec["config"]["method"] == method and "accuracy_100" in rec["metrics"]
+    assert {"git_commit", "versions"} <= set(rec["provenance"]) and out.exists()
 
 
 def test_a_simulation_file_loads_back_as_a_result(tmp_path, capsys):

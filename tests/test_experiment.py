@@ -160,7 +160,7 @@ def test_paper_presets_carry_the_papers_hyperparameters():
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        ({"method": "esn"}, "method"),
+        ({"method": "lstm"}, "method"),
         ({"t_train": 5}, "t_train"),
         ({"dt": 0.0}, "dt"),
         ({"method": "vn", "n_readout": 480}, "n_readout"),
@@ -174,6 +174,9 @@ def test_paper_presets_carry_the_papers_hyperparameters():
         ({"nonvn_nodes": 475}, "nonvn_nodes"),
         ({"series_offset": -1}, "series_offset"),
         ({"washout_in_train": True, "t_train": 205}, "t_train"),
+        ({"method": "esn", "esn_radius": 0.0}, "esn_radius"),
+        ({"method": "esn", "esn_units": 1}, "esn_units"),
+        ({"method": "nvar", "nvar_stride": 0}, "nvar_stride"),
     ],
 )
 def test_bad_configurations_are_refused_by_name(kwargs, message):

@@ -91,11 +91,11 @@ def test_an_absurd_drive_voltage_is_refused_by_name():
 def test_a_series_that_settles_to_a_constant_is_refused_before_simulating(monkeypatch):
     import nwnbook.task.experiment as experiment
 
-    def no_network(*args, **kwargs):
-        raise AssertionError("simulated")
+    def no_reservoir(*args, **kwargs):
+        raise AssertionError("built a reservoir")
 
     cfg = ExperimentConfig("nonvn", 1, n_nodes=40, n_inputs=4, t_train=200, washout=20)
-    monkeypatch.setattr(experiment, "Simulator", no_network)
+    monkeypatch.setattr(experiment, "make_reservoir", no_reservoir)
     with pytest.raises(NwnbookError, match=r"Mackey.Glass.*1.*constant over the"):
         run_experiment(cfg)
 

@@ -14,6 +14,7 @@ from nwnbook.task.metrics import (
     js_distance,
     normalised_psd,
     nrmse,
+    nrmse_by_horizon,
     valid_prediction_time,
 )
 
@@ -129,3 +130,11 @@ def test_a_decorrelated_prediction_scores_root_two_times_the_window_mean_predict
     measured = np.mean([nrmse(y[a : a + 500], y[b : b + 500]) for a, b in starts])
     expected = np.mean([decorrelated_nrmse(y[a : a + 500], 0) for a, _ in starts])
     assert measured == pytest.approx(expected, rel=0.05)
+
+
+def test_nrmse_by_horizon_is_the_nrmse_of_every_prefix():
+    rng = np.random.default_rng(3)
+    t, p = rng.standard_normal(60), rng.standard_normal(60)
+    curve = nrmse_by_horizon(t, p)
+    assert np.isnan(curve[0])
+    assert np.allclose(curve[1:], [nrmse(t[:n], p[:n]) for n in range(2, 61)], rtol=1e-12)

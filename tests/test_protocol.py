@@ -16,7 +16,7 @@ from nwnbook.pipeline.protocol import evaluate, load_evaluation, reproduce, reso
 from nwnbook.pipeline.runs import EVALUATION_SEEDS
 from nwnbook.pipeline.tables import table_markdown, table_rows
 from nwnbook.pipeline.tuning import SPACES, start_params
-from nwnbook.task import CASES, Case
+from nwnbook.task import BASELINE_CASES, CASES, Case
 from nwnbook.task.paper import PAPER_TABLE1
 from nwnbook.task.windows import window_start
 
@@ -140,7 +140,7 @@ def test_reproduce_writes_table1_for_every_case_and_source(smoke_results):
     root = smoke_results
     rows = json.loads((root / "smoke" / "table1.json").read_text())["rows"]
     assert {(r["method"], r["tau"], r["source"]) for r in rows} == {
-        (c.method, c.tau, s) for c in CASES for s in ("best", "default")
+        (c.method, c.tau, s) for c in CASES + BASELINE_CASES for s in ("best", "default")
     }
     text = (root / "smoke" / "table1.md").read_text()
     assert "0.9045 ± 0.0386" in text  # the paper's VN tau 18 value sits beside ours

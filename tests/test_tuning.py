@@ -6,6 +6,7 @@ import optuna
 import pytest
 from optuna.trial import TrialState
 
+from nwnbook.errors import NwnbookError
 from nwnbook.pipeline.layout import ResultsLayout
 from nwnbook.pipeline.profiles import get_profile
 from nwnbook.pipeline.tuning import SPACES, Dimension, make_storage, tune
@@ -51,7 +52,7 @@ def test_two_workers_share_one_study_without_duplicates(tmp_path):
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        ({"method": "esn"}, "method"),
+        ({"method": "lstm"}, "method"),
         ({"space": "huge"}, "space"),
         ({"profile": "fast"}, "profile"),
         ({"storage": "postgresql://nobody@127.0.0.1:1/x"}, "cannot be used"),
@@ -419,3 +420,14 @@ def test_database_storages_fail_and_retry_trials_whose_process_died(tmp_path):
     store = make_storage(f"sqlite:///{tmp_path / 's.db'}", LAYOUT)
     assert store.get_heartbeat_interval() == HEARTBEAT_S
     assert store.get_heartbeat_stale_trial_callback() is not None
+
+
+def test_a_baseline_is_tuned_through_the_same_objective(tmp_path):
+    out = tune(Case("nvar", 21), trials=2, profile="smoke", storage=str(tmp_path / "s.j"))
+    assert out["study"] == "nvar-tau21-smoke-h500-seeded-smoke" and out["finished_trials"] == 2
+    assert {"nvar_delays", "nvar_stride", "ridge"} <= set(out["best_params"])
+
+
+def test_the_paper_space_has_no_baselines(tmp_path):
+    with pytest.raises(NwnbookError, match="empty for method 'esn'"):
+        tune(Case("esn", 18), trials=1, profile="smoke", space="paper", storage=str(tmp_path / "s"))

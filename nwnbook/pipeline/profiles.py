@@ -132,7 +132,8 @@ class Profile:
         """The run configuration of ``case`` in this profile.
 
         The ``base`` preset (:func:`nwnbook.task.paper.preset`) is resized to the profile's
-        network (and, for smoke, its training cap), then ``params`` (searched
+        network (an ESN gets as many units as the network has nodes; for smoke, the
+        training cap too), then ``params`` (searched
         hyperparameters) override it. Tuning and evaluation both build their runs here,
         so they cannot drift apart.
         """
@@ -142,6 +143,7 @@ class Profile:
             "n_inputs": self.n_inputs,
             "horizon": horizon,
             "n_readout": min(cfg.n_readout, n_free(self.n_nodes, self.n_inputs, cfg.n_ground)),
+            "esn_units": self.n_nodes,  # an ESN as large as the network
         }
         if self.max_t_train is not None:
             changes["t_train"] = min(cfg.t_train, self.max_t_train)

@@ -9,7 +9,9 @@ One case (method and series) goes through
 3. :mod:`nwnbook.pipeline.tables`: Table 1 in the paper's format and the long-horizon
    metrics beside the paper's values.
 
-:func:`reproduce` does the paper's four cases into ``<results>/<profile>/``
+:func:`reproduce` does the paper's four cases and the software baselines
+(:data:`~nwnbook.task.paper.BASELINE_CASES`: ESN and NVAR, tuned with the same budget)
+into ``<results>/<profile>/``
 (:class:`~nwnbook.pipeline.layout.ResultsLayout`). Every step is idempotent: a study
 holding its trials is not rerun, and an evaluation whose file holds the same run
 configurations is read back instead of recomputed (:func:`run_cached`).
@@ -30,7 +32,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import NwnbookError
-from ..task import CASES, Case, ExperimentConfig
+from ..task import BASELINE_CASES, CASES, Case, ExperimentConfig
 from .layout import ResultsLayout, evaluation_name
 from .profiles import Profile, get_profile
 from .provenance import cpu_clock, provenance
@@ -332,7 +334,8 @@ def reproduce(
     progress: bool = True,
     ridge_search: str | None = None,
 ) -> dict:
-    """Tune, evaluate and tabulate the paper's four cases into ``<results>/<profile>/``.
+    """Tune, evaluate and tabulate the paper's four cases, then the baselines, into
+    ``<results>/<profile>/``.
 
     Idempotent: finished studies and evaluations are reused. Writes ``table1.{md,csv,json}``
     and ``reproduce.json`` (per-step wall and CPU time with provenance, and the history
@@ -369,7 +372,7 @@ def reproduce(
     wall0, cpu0 = time.perf_counter(), cpu_clock()
     steps: list[dict] = []
     evaluations: list[Evaluation] = []
-    for case in CASES:
+    for case in CASES + BASELINE_CASES:
         if "best" in sources:
             t0, c0 = time.perf_counter(), cpu_clock()
             summary = tune(
@@ -393,15 +396,16 @@ def reproduce(
                 }
             )
         t0, c0 = time.perf_counter(), cpu_clock()
+        own = [s for s in sources if s != "paper" or case in CASES]  # the paper has no baselines
         plans = [
             evaluation_plan(case, prof, source, storage, results=results, ridge_search=ridge_search)
-            for source in sources
+            for source in own
         ]
         case_evaluations = run_cached(plans, layout, workers=n, progress=progress)
         evaluations += case_evaluations
         steps.append(
             {
-                "step": f"evaluate {case.slug} {' + '.join(sources)}",
+                "step": f"evaluate {case.slug} {' + '.join(own)}",
                 "wall_s": time.perf_counter() - t0,
                 "cpu_s": cpu_clock() - c0,
                 "reused": all(ev.reused for ev in case_evaluations),

@@ -111,9 +111,9 @@ class RunRecord:
     wall_s, cpu_s : float
         Wall-clock and CPU seconds of the run.
     solver : str
-        The preconditioner used.
-    on_fraction_end : float
-        Fraction of junctions ON at the end.
+        The preconditioner used (nanowire methods), or the baseline's name.
+    on_fraction_end : float or None
+        Fraction of junctions ON at the end (None for a software baseline).
     file : str or None
         The saved trajectories (``.npz``, relative to the evaluation's runs folder).
     file_sha256 : str or None
@@ -126,7 +126,7 @@ class RunRecord:
     wall_s: float
     cpu_s: float
     solver: str
-    on_fraction_end: float
+    on_fraction_end: float | None
     file: str | None = None
     file_sha256: str | None = None
 
@@ -154,7 +154,7 @@ class RunRecord:
             wall_s=result.info["wall_s"],
             cpu_s=cpu_s,
             solver=result.info["solver"],
-            on_fraction_end=result.info["on_fraction_end"],
+            on_fraction_end=result.info.get("on_fraction_end"),
             file=file,
             file_sha256=file_sha256,
         )

@@ -34,8 +34,14 @@ __all__ = [
     "write_tables",
 ]
 
-METHOD_LABEL = {"vn": "VN", "nonvn": "non-VN"}
-"""How tables and figures name the readouts."""
+METHOD_LABEL = {
+    "vn": "VN",
+    "nonvn": "non-VN",
+    "esn": "ESN",
+    "nvar": "NVAR (lin + quad)",
+    "nvar3": "NVAR (lin + cubic)",
+}
+"""How tables and figures name the methods: the paper's readouts and the baselines."""
 
 
 def format_pm(mean: float, sd: float, digits: int = 4) -> str:

@@ -128,6 +128,22 @@ SPACES: dict[str, dict[str, tuple[Dimension, ...]]] = {
             D("alpha", 0.04, 2.0, log=True),
             D("t_train", 2000, 40_000, integer=True),
         ),
+        "esn": (
+            D("ridge", 1e-10, 1e-2, log=True),
+            D("alpha", 0.05, 2.0, log=True),
+            D("esn_radius", 0.1, 1.5),
+            D("esn_leak", 0.05, 1.0, log=True),
+            D("t_train", 1000, 10_000, integer=True),
+        ),
+        **{
+            nvar: (
+                D("ridge", 1e-10, 1e-2, log=True),
+                D("nvar_delays", 1, 10, integer=True),
+                D("nvar_stride", 1, 12, integer=True),
+                D("t_train", 1000, 10_000, integer=True),
+            )
+            for nvar in ("nvar", "nvar3")
+        },
     },
     "smoke": {
         "vn": (
@@ -141,9 +157,23 @@ SPACES: dict[str, dict[str, tuple[Dimension, ...]]] = {
             D("alpha", 0.1, 2.0),
             D("t_train", 100, 300, integer=True),
         ),
+        "esn": (
+            D("ridge", 1e-8, 1e-2, log=True),
+            D("alpha", 0.1, 2.0),
+            D("esn_radius", 0.3, 1.2),
+        ),
+        **{
+            nvar: (
+                D("ridge", 1e-8, 1e-2, log=True),
+                D("nvar_delays", 1, 4, integer=True),
+                D("nvar_stride", 1, 5, integer=True),
+            )
+            for nvar in ("nvar", "nvar3")
+        },
     },
 }
-"""Search spaces by name and method."""
+"""Search spaces by name and method (``paper``: the paper's ranges, nanowire methods only;
+``wide``: wider ranges and the baselines; ``smoke``: tests)."""
 
 
 def _space(space: str, method: str) -> tuple[Dimension, ...]:

@@ -12,11 +12,13 @@ module lists its own):
 - :mod:`nwnbook.report.prediction`: predictions and their metrics (chapters 3, 4, 6);
 - :mod:`nwnbook.report.tuning`: the Optuna studies (chapter 5);
 - :mod:`nwnbook.report.sizes`: the studies beyond the paper (chapter 7);
-- :mod:`nwnbook.report.departures`: the departures from the paper (chapter 8).
+- :mod:`nwnbook.report.departures`: the departures from the paper (chapter 8);
+- :mod:`nwnbook.report.baselines`: the software baselines (chapter 9).
 """
 
 from __future__ import annotations
 
+from .baselines import error_by_method
 from .departures import bounded_odds, factor_effects, long_horizon_error, window_ranges
 from .network import (
     conductance_decay,
@@ -46,6 +48,7 @@ __all__ = [
     "decay_readings",
     "degree_histograms",
     "error_against_horizon",
+    "error_by_method",
     "factor_effects",
     "hyperparameter_slices",
     "long_horizon_error",

@@ -37,7 +37,7 @@ __all__ = [
 ]
 
 LABEL = METHOD_LABEL
-"""How the book names the two readouts."""
+"""How the book names the methods."""
 
 STYLE = {"figure.dpi": 110, "axes.spines.top": False, "axes.spines.right": False}
 """Matplotlib settings of every figure in the book."""

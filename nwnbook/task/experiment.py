@@ -54,17 +54,21 @@ import numpy as np
 
 from ..errors import NwnbookError, check_int, check_memory, check_real
 from ..files import npz_path, open_npz
-from ..model import JunctionParams, NanowireNetwork, Record, Simulator, SolverOptions
-from ..model.electrodes import choose_electrodes, free_nodes, n_free
-from ..model.network import BYTES_PER_WIRE, paper_network
-from .inputs import InputMap, InputScheme, Normaliser, make_input_map
+from ..model import JunctionParams, NanowireNetwork, SolverOptions
+from ..model.electrodes import n_free
+from ..model.network import BYTES_PER_WIRE
+from ..model.nvar import Nvar
+from .inputs import InputScheme, Normaliser
 from .mackey_glass import MackeyGlass
 from .metrics import JS_MAX, floors, js_distance, metric_key, nrmse, valid_prediction_time
-from .readout import RidgeProblem, select_readout_nodes, vn_features
+from .readout import RidgeProblem
+from .reservoirs import Reservoir, make_reservoir
 from .series import SeriesSource, as_series, series_from_dict
 
 __all__ = [
+    "BASELINES",
     "METHODS",
+    "NANOWIRE_METHODS",
     "NRMSE_DIVERGED",
     "ExperimentConfig",
     "ExperimentResult",
@@ -72,8 +76,14 @@ __all__ = [
     "run_ridges",
 ]
 
-METHODS = ("nonvn", "vn")
-"""The two readouts: all node voltages once per input (non-VN); virtual nodes (VN)."""
+NANOWIRE_METHODS = ("nonvn", "vn")
+"""The paper's two readouts of the nanowire network: all node voltages once per input
+(non-VN); virtual nodes (VN)."""
+BASELINES = ("esn", "nvar", "nvar3")
+"""Software reservoirs run through the same protocol (:mod:`nwnbook.task.reservoirs`):
+an echo state network, and the NG-RC with linear + quadratic or linear + cubic features."""
+METHODS = NANOWIRE_METHODS + BASELINES
+"""Every method a run can use."""
 NRMSE_DIVERGED = 2.0
 """NRMSE given to a diverged run: above any bounded prediction's (``|u| <= 2 max|u_train|``)."""
 
@@ -87,12 +97,15 @@ class ExperimentConfig:
 
     Parameters
     ----------
-    method : {"nonvn", "vn"}
+    method : {"nonvn", "vn", "esn", "nvar", "nvar3"}
+        The paper's readouts of the nanowire network, or a software baseline
+        (:mod:`nwnbook.task.reservoirs`); fields of the other methods are ignored.
     series : SeriesSource or int
         The signal to predict (:mod:`nwnbook.task.series`); an integer is the delay of
         the Mackey–Glass map (18 or 21 in the paper; any integer >= 1).
     alpha : float
-        Input amplitude (V per unit of normalised u).
+        Input amplitude (V per unit of normalised u); for ``esn``, the half-width of the
+        uniform input weights (per unit of normalised u); unused by NVAR.
     ridge : float
         Ridge regularisation ``lambda`` (paper Eq. 4).
     t_train : int
@@ -139,6 +152,14 @@ class ExperimentConfig:
         Autonomy stops when ``|u|`` exceeds this multiple of ``max |u_train|``.
     vpt_threshold : float
         Error (fraction of the true range) that ends the valid prediction time.
+    esn_units, esn_radius, esn_leak, esn_density, esn_bias : int or float
+        ``esn``: units (2-5,000), spectral radius of ``W`` in (0, 3], leak rate in (0, 1],
+        fraction of non-zero recurrent weights in (0, 1], half-width of the uniform
+        biases (:func:`nwnbook.model.esn.make_esn`; ``W`` from ``network_seed``, input
+        weights and biases from ``weight_seed``).
+    nvar_delays, nvar_stride : int
+        ``nvar``/``nvar3``: delayed inputs ``k`` (1-50) and the steps between them ``s``
+        (1-100) (:class:`nwnbook.model.nvar.Nvar`; ``(k - 1) s <= washout``).
     """
 
     method: str = "nonvn"
@@ -168,6 +189,13 @@ class ExperimentConfig:
     bias: bool = False
     divergence_bound: float = 2.0
     vpt_threshold: float = 0.2
+    esn_units: int = 500
+    esn_radius: float = 0.9
+    esn_leak: float = 1.0
+    esn_density: float = 0.02
+    esn_bias: float = 0.2
+    nvar_delays: int = 2
+    nvar_stride: int = 1
 
     def __post_init__(self) -> None:
         if self.method not in METHODS:
@@ -195,6 +223,20 @@ class ExperimentConfig:
         for name, high in highs.items():
             check_real(name, getattr(self, name), 0, high, low_open=True)
         check_real("ridge", self.ridge, low=0)
+        check_int("esn_units", self.esn_units, low=2, high=5000)
+        check_real("esn_radius", self.esn_radius, 0, 3, low_open=True)
+        check_real("esn_leak", self.esn_leak, 0, 1, low_open=True)
+        check_real("esn_density", self.esn_density, 0, 1, low_open=True)
+        check_real("esn_bias", self.esn_bias, 0, 1e3)
+        check_int("nvar_delays", self.nvar_delays, low=1, high=50)
+        check_int("nvar_stride", self.nvar_stride, low=1, high=100)
+        if self.method in ("nvar", "nvar3"):
+            history = (self.nvar_delays - 1) * self.nvar_stride
+            check_int(
+                f"washout (>= (nvar_delays - 1) x nvar_stride = {history} for NVAR)",
+                self.washout,
+                low=history,
+            )
         InputScheme(self.scheme, self.alpha, self.normalisation)  # validates those three
         free = n_free(self.n_nodes, self.n_inputs, self.n_ground)
         limit = "<= free nodes = n_nodes - n_inputs - n_ground"
@@ -209,26 +251,43 @@ class ExperimentConfig:
                 low=self.washout + 10,
             )
         steps = (self.teacher_inputs + self.horizon) * self.substeps
-        readout = self.n_readout if self.method == "vn" else (self.nonvn_nodes or free)
-        features = readout * self.substeps
-        size = (
-            f"n_readout={self.n_readout:,} x n_virtual={self.n_virtual}"
-            if self.method == "vn"
-            else f"nonvn_nodes={self.nonvn_nodes} or {free:,} free nodes"
-        )
+        features = self.n_features
+        readout = features // self.substeps
+        size = {
+            "vn": f"n_readout={self.n_readout:,} x n_virtual={self.n_virtual}",
+            "nonvn": f"nonvn_nodes={self.nonvn_nodes} or {free:,} free nodes",
+            "esn": f"esn_units={self.esn_units:,}",
+        }.get(self.method, f"nvar_delays={self.nvar_delays} and their monomials")
         check_memory(
             f"a run on n_nodes={self.n_nodes:,} with {steps:,} simulated steps "
             f"({self.teacher_inputs:,} teacher-forced inputs from t_train={self.t_train:,} "
             f"and washout={self.washout:,}, + horizon={self.horizon:,}, x {self.substeps} "
             f"substeps) and {features:,} features ({size})",
             8.0 * (steps * readout + self.t_train * features + min(features, self.t_train) ** 2)
-            + 2 * BYTES_PER_WIRE * self.n_nodes,
+            + (2 * BYTES_PER_WIRE * self.n_nodes if self.method in NANOWIRE_METHODS else 0),
         )
 
     @property
     def teacher_inputs(self) -> int:
         """Teacher-forced inputs ``M``: washout, training pairs and one more."""
         return self.t_train + 1 + (0 if self.washout_in_train else self.washout)
+
+    @property
+    def n_features(self) -> int:
+        """Features per input value: VN ``n_readout x n_virtual``, non-VN its readout
+        nodes, ESN its units, NVAR ``1 + k + C(k + p - 1, p)``."""
+        if self.method == "vn":
+            return self.n_readout * self.n_virtual
+        if self.method == "nonvn":
+            return self.nonvn_nodes or self.n_free
+        if self.method == "esn":
+            return self.esn_units
+        return Nvar(self.nvar_delays, self.nvar_stride, self.nvar_order).n_features
+
+    @property
+    def nvar_order(self) -> int:
+        """Degree of the NVAR monomials: 3 for ``nvar3``, else 2."""
+        return 3 if self.method == "nvar3" else 2
 
     @property
     def substeps(self) -> int:
@@ -330,34 +389,18 @@ class _Diverged(Exception):
 
 @dataclass(frozen=True)
 class _Drive:
-    """What a run feeds the network: realisation, readout nodes, input map and series."""
+    """The series of a run: raw ``y`` and normalised ``u`` (teacher-forced part,
+    autonomous window, calibration window), and the normaliser fitted on the first
+    ``m_total`` values."""
 
-    network: NanowireNetwork
-    inputs: np.ndarray
-    ground: np.ndarray
-    nodes: np.ndarray
-    input_map: InputMap
     y: np.ndarray
     u: np.ndarray
     normaliser: Normaliser
     m_total: int
 
 
-def _drive(c: ExperimentConfig, network: NanowireNetwork | None) -> _Drive:
-    """The realisation of ``c`` (network, electrodes, readout nodes, input weights) and
-    its normalised series: teacher-forced part, autonomous window, calibration window."""
-    net = network or paper_network(c.network_seed, n_nodes=c.n_nodes)
-    inputs, ground = choose_electrodes(net.n_nodes, c.n_inputs, c.electrode_seed, c.n_ground)
-    free = free_nodes(net.n_nodes, inputs, ground)
-    if c.method == "vn":
-        nodes = select_readout_nodes(free, c.n_readout, seed=c.electrode_seed)
-    elif c.nonvn_nodes is not None:
-        nodes = select_readout_nodes(free, c.nonvn_nodes, seed=c.electrode_seed)
-    else:
-        nodes = free
-    imap = make_input_map(
-        InputScheme(c.scheme, c.alpha, c.normalisation), c.n_inputs, c.weight_seed
-    )
+def _drive(c: ExperimentConfig) -> _Drive:
+    """The normalised series of ``c``."""
     m_total = c.teacher_inputs
     length = m_total + c.horizon + _CALIBRATION_OFFSET + c.horizon
     y = c.series.generate(c.series_offset + length)[c.series_offset :]
@@ -369,41 +412,33 @@ def _drive(c: ExperimentConfig, network: NanowireNetwork | None) -> _Drive:
                 "(for Mackey-Glass, a larger tau)"
             )
     norm = Normaliser.fit(y[:m_total], c.normalisation)
-    return _Drive(net, inputs, ground, nodes, imap, y, norm.forward(y), norm, m_total)
+    return _Drive(y, norm.forward(y), norm, m_total)
 
 
-def _autonomous(c, sim, readout, first_features, d: _Drive, record, progress):
+def _autonomous(c, reservoir: Reservoir, readout, first_features, d: _Drive):
     """The closed loop from the first autonomous value: predictions (normalised units,
-    ``c.horizon`` of them), the step of a divergence (or None) and the simulated run."""
+    ``c.horizon`` of them) and the step of a divergence (or None)."""
     u, m_total = d.u, d.m_total
     bound = c.divergence_bound * float(np.max(np.abs(u[:m_total])))
     preds = [float(readout.predict(first_features, u[m_total - 1]))]
     diverged_at = None if (math.isfinite(preds[0]) and abs(preds[0]) <= bound) else 0
 
-    def feedback(k: int, voltages: np.ndarray) -> np.ndarray:
-        nxt = float(readout.predict(vn_features(voltages, c.substeps)[0], preds[-1]))
+    def predict(features: np.ndarray) -> float:
+        nxt = float(readout.predict(features, preds[-1]))
         if not (math.isfinite(nxt) and abs(nxt) <= bound):
             raise _Diverged
         preds.append(nxt)
-        return d.input_map.voltages(nxt)
+        return nxt
 
-    closed = None
     if diverged_at is None:
         try:
-            closed = sim.run_closed_loop(
-                d.input_map.voltages(preds[0]),
-                c.horizon,
-                feedback,
-                substeps=c.substeps,
-                record=record,
-                progress=progress,
-            )
+            reservoir.closed_loop(preds[0], c.horizon, predict)
         except _Diverged:
             diverged_at = len(preds)
     if diverged_at is not None:
         last = preds[-1] if (math.isfinite(preds[-1]) and abs(preds[-1]) <= bound) else 0.0
         preds = preds[:diverged_at] + [last] * (c.horizon - diverged_at)
-    return np.array(preds[: c.horizon]), diverged_at, closed
+    return np.array(preds[: c.horizon]), diverged_at
 
 
 def run_experiment(
@@ -419,11 +454,12 @@ def run_experiment(
     ----------
     config : ExperimentConfig
     network : NanowireNetwork, optional
-        Use this network instead of ``paper_network(config.network_seed, config.n_nodes)``.
+        Use this network instead of ``paper_network(config.network_seed, config.n_nodes)``
+        (nanowire methods).
     solver, params : optional
-        Simulator options and junction constants.
+        Simulator options and junction constants (nanowire methods).
     progress : bool
-        tqdm bars for the teacher-forced and the autonomous runs.
+        tqdm bars for the teacher-forced and the autonomous runs (nanowire methods).
     """
     return run_ridges(config, [config.ridge], network, solver, params, progress)[0]
 
@@ -463,38 +499,29 @@ def run_ridges(
         raise NwnbookError("ridges must hold at least one value")
     c = config
     t_start = time.perf_counter()
-    d = _drive(c, network)
+    d = _drive(c)
     u, m_total = d.u, d.m_total
-
-    sim = Simulator(d.network, d.inputs, d.ground, c.sim_dt, params=params, solver=solver)
-    record = Record(nodes=tuple(int(k) for k in d.nodes))
-    teacher = sim.run(
-        d.input_map.voltages(u[:m_total]), substeps=c.substeps, record=record, progress=progress
-    )
-    feats = vn_features(teacher.node_voltages, c.substeps)
+    reservoir = make_reservoir(c, network, params, solver, progress)
+    feats = reservoir.teacher(u[:m_total])
     rows = slice(c.washout, m_total - 1)
     problem = RidgeProblem(feats[rows], u[c.washout + 1 : m_total], u[rows], bias=c.bias)
-    after_teacher = sim.snapshot()
+    after_teacher = reservoir.snapshot()
     shared_wall = time.perf_counter() - t_start
     results = []
     for ridge in ridges:
         t_own = time.perf_counter()
-        sim.restore(after_teacher)
+        reservoir.restore(after_teacher)
         cfg = replace(c, ridge=ridge)
         readout = problem.solve(ridge)
         train_pred_u = readout.predict(feats[rows], u[rows])
-        preds, diverged_at, closed = _autonomous(
-            cfg, sim, readout, feats[m_total - 1], d, record, progress
-        )
+        preds, diverged_at = _autonomous(cfg, reservoir, readout, feats[m_total - 1], d)
         results.append(
             _result(
                 cfg,
                 d,
-                sim,
+                reservoir,
                 readout,
                 feats,
-                teacher,
-                closed,
                 preds,
                 train_pred_u,
                 diverged_at,
@@ -505,7 +532,7 @@ def run_ridges(
 
 
 def _result(
-    c, d: _Drive, sim, readout, feats, teacher, closed, preds, train_pred_u, diverged_at, wall_s
+    c, d: _Drive, reservoir, readout, feats, preds, train_pred_u, diverged_at, wall_s
 ) -> ExperimentResult:
     """Trajectories in series units, metrics and info of one finished run."""
     y, m_total = d.y, d.m_total
@@ -526,24 +553,12 @@ def _result(
         series_range=float(np.ptp(y)),
         diverged_at=diverged_at,
     )
-    iterations = np.concatenate(
-        [teacher.iterations, closed.iterations if closed is not None else []]
-    )
     info = {
-        "network": d.network.summary(),
-        "inputs": d.inputs.tolist(),
-        "ground": d.ground.tolist(),
-        "readout_nodes": int(d.nodes.size),
+        **reservoir.info(),
         "n_features": int(feats.shape[1]),
         "ridge_solver": readout.solver,
-        "input_weights": d.input_map.weights.tolist(),
-        "input_bias": d.input_map.bias.tolist(),
         "normaliser": {"mean": d.normaliser.mean, "scale": d.normaliser.scale},
         "series_mean": float(y.mean()),
-        "simulated_steps": int(sim.steps_done),
-        "solver": sim.mode,
-        "mean_pcg_iterations": float(iterations.mean()) if iterations.size else 0.0,
-        "on_fraction_end": float(np.mean(np.abs(sim.lam) >= sim.params.lambda_crit)),
         "wall_s": wall_s,
     }
     return ExperimentResult(c, metrics, y_true, y_pred, y_train_true, y_train_pred, info)

@@ -55,6 +55,7 @@ __all__ = [
     "metric_key",
     "normalised_psd",
     "nrmse",
+    "nrmse_by_horizon",
     "summary_keys",
     "valid_prediction_time",
 ]
@@ -139,6 +140,29 @@ def nrmse(y_true: np.ndarray, y_pred: np.ndarray, span: float | None = None) -> 
     elif not (math.isfinite(span) and span > 0):
         raise NwnbookError(f"span must be a positive range, got {span!r}")
     return float(np.sqrt(np.mean((p - t) ** 2)) / span)
+
+
+def nrmse_by_horizon(y_true: np.ndarray, y_pred: np.ndarray) -> np.ndarray:
+    """NRMSE over the first ``T`` steps for every ``T`` (paper Eq. 5 with the window's
+    range), in one pass.
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(y_true),)
+        Element ``T - 1`` is ``nrmse(y_true[:T], y_pred[:T])``; ``nan`` while the true
+        signal has been constant (range 0).
+
+    Examples
+    --------
+    >>> t = np.array([0.0, 1.0, 0.0, 2.0])
+    >>> nrmse_by_horizon(t, t + 0.5)
+    array([ nan, 0.5 , 0.5 , 0.25])
+    """
+    t, p = _pair(y_true, y_pred)
+    mse = np.cumsum((p - t) ** 2) / np.arange(1, t.size + 1)
+    span = np.maximum.accumulate(t) - np.minimum.accumulate(t)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(span > 0, np.sqrt(mse) / span, np.nan)
 
 
 def accuracy(y_true: np.ndarray, y_pred: np.ndarray) -> float:

@@ -1,7 +1,8 @@
 """The paper in one place: its cases, its representative hyperparameters, its reported
 numbers, and this project's defaults derived from them.
 
-- :data:`CASES`: the four (method, Mackey–Glass delay) cases of Table 1.
+- :data:`CASES`: the four (method, Mackey–Glass delay) cases of Table 1;
+  :data:`BASELINE_CASES`: the software baselines at the same delays.
 - :data:`PAPER_PRESETS`: the hyperparameters of section 2.5.
 - :data:`DEFAULTS`: this project's defaults (chosen on exploration seeds, see below).
 - :data:`PAPER_TABLE1`, :data:`PAPER_LONG_HORIZON`: the reported numbers (mean, s.d.).
@@ -26,6 +27,7 @@ from .experiment import METHODS, ExperimentConfig
 from .series import SeriesSource, as_series
 
 __all__ = [
+    "BASELINE_CASES",
     "CASES",
     "DEFAULTS",
     "PAPER_LONG_HORIZON",
@@ -71,6 +73,8 @@ class Case:
 
 CASES = (Case("vn", 18), Case("nonvn", 18), Case("vn", 21), Case("nonvn", 21))
 """The four cases, in the order of the paper's Table 1."""
+BASELINE_CASES = tuple(Case(m, tau) for tau in (18, 21) for m in ("esn", "nvar", "nvar3"))
+"""The software baselines (:data:`nwnbook.task.experiment.BASELINES`) at the paper's delays."""
 
 # The paper's representative hyperparameters (section 2.5). They were found for the
 # paper's own input scaling, which is not fully specified; kept as presets.
@@ -103,6 +107,25 @@ tau 18 / 21 (t_train 5,000); VN 0.849 / 0.825 with the paper's t_train = 1,000 a
 0.903 / 0.849 with t_train = 3,000, which the VN defaults therefore use (a departure
 from the paper's fixed 1,000: 20 x 450 = 9,000 features from 1,000 samples). Reported
 numbers use other seeds."""
+_BASELINE_DEFAULTS = {
+    Case("esn", 18): dict(alpha=1.0, ridge=1e-8, esn_radius=0.9, esn_leak=1.0),
+    Case("esn", 21): dict(alpha=1.0, ridge=1e-8, esn_radius=0.9, esn_leak=0.3),
+    Case("nvar", 18): dict(ridge=1e-6, nvar_delays=4, nvar_stride=6),
+    Case("nvar", 21): dict(ridge=1e-6, nvar_delays=6, nvar_stride=6),
+    Case("nvar3", 18): dict(ridge=1e-6, nvar_delays=2, nvar_stride=9),
+    Case("nvar3", 21): dict(ridge=1e-4, nvar_delays=6, nvar_stride=1),
+}
+DEFAULTS.update(
+    {
+        c: ExperimentConfig(c.method, c.series, t_train=5000, **kw)
+        for c, kw in _BASELINE_DEFAULTS.items()
+    }
+)
+"""The baselines' defaults: of small grids on exploration seeds 100-102, each run on its
+seed's window, the best mean accuracy (T = 100) among settings with no run diverging
+within T = 500 (``studies/explore_defaults.py --methods esn nvar nvar3``, 2026-12-17;
+record ``studies/results/2026-12-17-baseline-defaults.md``). An ESN of 500 units."""
+
 
 PAPER_TABLE1: dict[Case, dict[str, tuple[float, float]]] = {
     Case("vn", 18): {
