@@ -28,12 +28,17 @@
 # the realisations the book reports; the chapters before this one use the result.
 
 # %% tags=["remove-cell"]
+import json
+from dataclasses import replace
+from pathlib import Path
+
 import numpy as np
 from IPython.display import Markdown, display
 from myst_nb import glue
 
-from nwnbook.pipeline.departures import FACTORS, effect_rows, factor_study, study_budget
-from nwnbook.pipeline.protocol import load_evaluation, reproduce
+from nwnbook.pipeline.departures import FACTORS, effect_rows, factor_studies, study_budget
+from nwnbook.pipeline.protocol import evaluation_plan, load_evaluation, reproduce, run_cached
+from nwnbook.pipeline.rates import all_bounded, rate_interval, runs_to_bound
 from nwnbook.report import figures
 from nwnbook.report.style import case_label, chapter_setup, glue_budget, glue_figure
 from nwnbook.report.tables import markdown_table
@@ -155,7 +160,7 @@ display(Markdown(markdown_table(["case", "window range", "series range"], rows))
 # run-by-run differences from the factor's first level, ± its standard error.
 
 # %%
-levels = {f.name: factor_study(PROFILE, LAYOUT, f) for f in FACTORS}
+levels = factor_studies(PROFILE, LAYOUT)
 effects = [row for f in FACTORS for row in effect_rows(f, levels[f.name])]
 
 # %% tags=["hide-input"]
@@ -178,19 +183,49 @@ display(Markdown(markdown_table(header, rows)))
 glue_figure("fig-factor-effects", figures.factor_effects(effects))
 
 # %% tags=["remove-cell"]
-by = {(r["factor"], r["label"]): r for r in effects}
 vn21 = effects[0]
 glue("vn21-defaults", f"{vn21['accuracy_100_mean']:.3f}", display=False)
-largest = max(
-    (r for r in effects if "accuracy_100_effect" in r and r["case"].startswith("VN")),
-    key=lambda r: r["accuracy_100_effect"],
-)
-glue("best-factor", f"{largest['factor']} = {largest['label']}", display=False)
+
+
+def significant(rows) -> str:
+    """The effects beyond two standard errors, as text."""
+    big = [
+        f"{r['case']} {r['factor']} = {r['label']}: "
+        f"{r['accuracy_100_effect']:+.3f} ± {r['accuracy_100_effect_se']:.3f}"
+        for r in rows
+        if "accuracy_100_effect" in r
+        and abs(r["accuracy_100_effect"]) > 2 * r["accuracy_100_effect_se"]
+    ]
+    return "; ".join(big) or "none"
+
+
+def best_gain(rows) -> str:
+    """The largest gain of a VN factor level, as text."""
+    r = max(
+        (r for r in rows if "accuracy_100_effect" in r and r["case"].startswith("VN")),
+        key=lambda r: r["accuracy_100_effect"],
+    )
+    return (
+        f"{r['factor']} = {r['label']}, "
+        f"{r['accuracy_100_effect']:+.3f} ± {r['accuracy_100_effect_se']:.3f}"
+    )
+
+
+glue("significant", significant(effects), display=False)
+glue("best-gain", best_gain(effects), display=False)
+RECORD = Path("..") / "studies" / "results" / "2026-12-17-departures-paper-budget"
+record = json.loads(RECORD.with_suffix(".json").read_text())["rows"]
+ref = record[0]
+glue("record-name", f"{RECORD.relative_to('..')}.md", display=False)
+glue("record-runs", f"{ref['runs']} runs", display=False)
 glue(
-    "best-effect",
-    f"{largest['accuracy_100_effect']:+.3f} ± {largest['accuracy_100_effect_se']:.3f}",
+    "record-defaults",
+    f"{ref['accuracy_100_mean']:.3f} ± {ref['accuracy_100_sd']:.3f}",
     display=False,
 )
+glue("record-defaults-sd", f"{ref['accuracy_100_sd']:.3f}", display=False)
+glue("record-best", best_gain(record), display=False)
+glue("record-significant", significant(record), display=False)
 
 # %% [markdown]
 # ```{glue:figure} fig-factor-effects
@@ -201,25 +236,86 @@ glue(
 #
 # With the defaults and seeded windows VN τ = 21 scores {glue:text}`vn21-defaults` on
 # these realisations. The largest gain of a single factor here is
-# {glue:text}`best-factor`, {glue:text}`best-effect`.
+# {glue:text}`best-gain`.
 #
 # z-scoring divides the input by the series' standard deviation (0.26 at τ = 21), so at
 # the same α it drives the network about four times harder: that, not the
 # normalisation as such, is what makes those runs diverge, and it is a direction the
 # tuning of α covers anyway.
 #
-# The decisions rest on the same studies at the paper budget, 8 realisations × 2
-# windows per level (record `studies/results/2026-12-16-departures-paper-budget.md`,
-# `nwnbook departures --profile paper`): there, VN τ = 21 with the defaults scored
-# 0.813 ± 0.118, and no factor closed the gap to the paper's 0.8975 ± 0.0332. The
-# largest gain was the paper's $t_\mathrm{train} = 1000$, +0.025 ± 0.026 (not
-# significant); the reference example's 24 + 1 electrodes gave −0.014 ± 0.011, the
-# washout inside $t_\mathrm{train}$ +0.009 ± 0.030, a period of 0.2 s −0.053 ± 0.017,
-# and 474 readout nodes +0.002 ± 0.004. **Verdict:** none of the protocol choices the
-# paper leaves open explains the gap, so the defaults stay as they were and each
-# alternative stays an option. The spread over windows (s.d. 0.118) is nearly four
-# times the paper's spread over realisations (0.033), which is what a single fixed
-# window gives; the tuned result on fresh realisations is in the table at the top.
+# Effects on this page larger than two standard errors: {glue:text}`significant`.
+#
+# The decisions rest on the same studies at the paper budget,
+# {glue:text}`record-runs` per level (`nwnbook departures --profile paper`, record
+# {glue:text}`record-name`): there, VN τ = 21 with the defaults scored
+# {glue:text}`record-defaults`, against the paper's 0.8975 ± 0.0332. The largest gain of
+# a single factor was {glue:text}`record-best`, and the effects larger than two standard
+# errors were {glue:text}`record-significant`. **Verdict:** none of the protocol choices
+# the paper leaves open closes the gap, so the defaults stay as they were and each
+# alternative stays an option. The spread over windows (s.d.
+# {glue:text}`record-defaults-sd`) is several times the paper's spread over realisations
+# (0.033), which is what a single fixed window gives.
+#
+# ## VN τ = 21 on more windows
+#
+# The table at the top measures each case on one window per realisation, the tuned
+# VN τ = 21 with a standard error of {glue:text}`vn21-se1`. Here each evaluation
+# realisation of every case predicts a second window of its own (`nwnbook
+# evaluate --windows 2`; the first window's runs are those of the table, reused).
+
+# %%
+two = replace(PROFILE, n_windows=2)
+plans = [evaluation_plan(c, two, "best", results=LAYOUT.root) for c in CASES]
+wide = dict(zip(CASES, run_cached(plans, LAYOUT, progress=False), strict=True))
+s1 = best[Case("vn", 21)].summary.score
+glue("vn21-se1", f"{s1.sd / np.sqrt(s1.n):.3f} ({s1.n} runs)", display=False)
+VN = [Case("vn", 18), Case("vn", 21)]
+
+# %% tags=["hide-input"]
+TARGET = PAPER_TABLE1[Case("vn", 21)]["accuracy_100"]
+rows = []
+for c in VN:
+    for label, ev in (("1 window", best[c]), ("2 windows", wide[c])):
+        s = ev.summary.score
+        rows.append(
+            [
+                case_label(c),
+                label,
+                s.n,
+                s.pm(4),
+                f"{s.sd / np.sqrt(s.n):.4f}",
+                f"{ev.summary.diverged}/{ev.summary.n}",
+            ]
+        )
+header = ["case", "windows per realisation", "runs", "accuracy T=100", "s.e.", "diverged"]
+display(Markdown(markdown_table(header, rows)))
+s21 = wide[Case("vn", 21)].summary.score
+se21 = s21.sd / np.sqrt(s21.n)
+goal = TARGET[0] - TARGET[1]
+glue("vn21-wide", f"{s21.mean:.4f} ± {s21.sd:.4f}", display=False)
+glue("vn21-wide-se", f"{se21:.4f}", display=False)
+glue("vn21-wide-runs", f"{s21.n}", display=False)
+glue("vn21-goal-verdict", "reaches" if s21.mean >= goal else "falls short of", display=False)
+glue("vn21-goal-gap", f"{s21.mean - goal:+.4f}", display=False)
+glue("vn21-paper-gap", f"{(TARGET[0] - s21.mean) / se21:.1f}", display=False)
+glue(
+    "vn21-verdict",
+    "on fresh realisations and windows, the tuned VN at τ = 21 reaches the paper's "
+    "spread; what stays below the paper is its mean, by an amount the factor studies do "
+    "not explain"
+    if s21.mean >= goal
+    else "with this profile's budget the tuned VN at τ = 21 stays below the paper's "
+    "mean − 1 s.d.; the factor studies find no protocol choice that would close the gap",
+    display=False,
+)
+
+# %% [markdown]
+# On {glue:text}`vn21-wide-runs` runs the tuned VN τ = 21 scores {glue:text}`vn21-wide`
+# (standard error {glue:text}`vn21-wide-se`): it {glue:text}`vn21-goal-verdict` the
+# paper's mean − 1 s.d., 0.864 ({glue:text}`vn21-goal-gap`), and it lies
+# {glue:text}`vn21-paper-gap` standard errors below the paper's mean, 0.8975. With the
+# range of the whole rescaled series as the denominator (the other reading above) it
+# is higher still. **Verdict:** {glue:text}`vn21-verdict`.
 #
 # ## Leaving the attractor: what the tuning rewards
 #
@@ -239,6 +335,67 @@ for c in CASES:
         hit100 = sum(bool(r.metrics["diverged_100"]) for r in ev.records)
         rows.append([case_label(c), name, f"{hit100}/{ev.summary.n}", f"{ev.summary.diverged}"])
 display(Markdown(markdown_table(["case", "settings", "diverged by T=100", "by T=500"], rows)))
+
+# %% [markdown]
+# The bounded objective removed the systematic failure, but not every divergence. A
+# trial is scored on {glue:text}`tuning-runs` runs, one per tuning realisation, and a
+# setting that leaves the attractor in a fraction $p$ of its runs passes all of them
+# with probability $(1 - p)^n$: for rare divergences the objective cannot tell it
+# from a setting that never does. The rate of the tuned settings has to be measured on
+# many runs, which the two-window evaluations above provide.
+
+# %% tags=["hide-input"]
+n_tune = PROFILE.n_tuning_seeds
+runs = [r for c in CASES for r in wide[c].records]
+k = sum(bool(r.metrics["diverged_500"]) for r in runs)
+rate = rate_interval(k, len(runs))
+rows = [
+    [
+        case_label(c),
+        f"{wide[c].summary.diverged}/{wide[c].summary.n}",
+        ", ".join(str(r.config.network_seed) for r in wide[c].records if r.metrics["diverged_500"])
+        or "–",
+    ]
+    for c in CASES
+]
+display(Markdown(markdown_table(["case (tuned)", "diverged within T=500", "realisations"], rows)))
+n_table = PROFILE.n_eval_seeds * len(CASES)
+panels = {
+    "a tuning trial": n_tune,
+    "one case of Table 1": PROFILE.n_eval_seeds,
+    "all of Table 1": n_table,
+}
+glue_figure("fig-bounded-odds", figures.bounded_odds(panels, rate))
+glue("tuning-runs", f"{n_tune}", display=False)
+glue("rate", f"{k}/{len(runs)} = {rate[0]:.3f}", display=False)
+glue("rate-ci", f"{rate[1]:.3f}–{rate[2]:.3f}", display=False)
+glue("pass-tuning", f"{all_bounded(rate[0], n_tune):.2f}", display=False)
+glue("pass-table", f"{all_bounded(rate[0], n_table):.2f}", display=False)
+glue("table-runs", f"{n_table}", display=False)
+p90 = 1 - 0.9 ** (1 / n_table)  # the rate at which the whole table is bounded 9 times in 10
+glue("p90", f"{p90:.4f}", display=False)
+glue("runs-p90", f"{runs_to_bound(p90):,}", display=False)
+
+# %% [markdown]
+# ```{glue:figure} fig-bounded-odds
+# :name: fig-bounded-odds
+# Chance that every run of a tuning trial, of one case of Table 1 and of the whole table
+# stays bounded, against the per-run divergence rate, with the rate measured on the
+# two-window evaluations of the tuned settings (95 % interval shaded).
+# ```
+#
+# The tuned settings diverge within T = 500 in {glue:text}`rate` of these runs (95 %
+# interval {glue:text}`rate-ci`). At that rate a tuning trial passes all its runs with
+# probability {glue:text}`pass-tuning`, so the objective does not see it, while all
+# {glue:text}`table-runs` runs of Table 1 stay bounded with probability only
+# {glue:text}`pass-table`. For the whole table to be bounded 9 times in 10 the rate
+# would have to be below {glue:text}`p90`, and showing that (at 95 %) takes
+# {glue:text}`runs-p90` bounded runs of the chosen setting, two orders of magnitude
+# more than a study runs per trial. **Verdict:** with an objective scored on a few
+# runs, an occasional divergence among the evaluation runs is expected, not a defect of
+# one study; the paper's figures show one run per case, and its Table 1 does not say
+# how many of its runs stayed bounded. The divergence rule and the count of diverged
+# runs stay in every table of this book.
 
 # %% [markdown]
 # ## The NRMSE over T = 500

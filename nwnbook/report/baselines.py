@@ -54,7 +54,7 @@ def error_curves(ev: Evaluation, layout: ResultsLayout) -> tuple[np.ndarray, np.
 
 
 def error_by_method(
-    evaluations: Mapping[Case, Evaluation], layout: ResultsLayout, shortest: int = 5
+    evaluations: Mapping[Case, Evaluation], layout: ResultsLayout, shortest: int = 10
 ) -> Figure:
     """Median NRMSE over the first ``T`` autonomous steps against ``T`` for every method,
     with the band between the quartiles of the runs, one panel a series (every method's
