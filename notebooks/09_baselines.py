@@ -96,10 +96,12 @@ best = {
 # ## One table
 #
 # Accuracy over T = 100 (Table 1's metric), NRMSE and Jensen–Shannon distance over
-# T = 500, valid prediction time (error below 20 % of the range) in Lyapunov times,
-# runs that left the attractor within T = 500, and the wall time of one evaluation run
-# (teacher forcing and 500 closed-loop steps, one core). The floors are the two trivial
-# predictors on the same windows: the training mean and the last teacher-forced value.
+# T = 500, valid prediction time (error below 20 % of the range) in Lyapunov times, the
+# runs still valid at the end of the 500-step window (for them the valid time is only a
+# lower bound), runs that left the attractor within T = 500, and the wall time of one
+# evaluation run (teacher forcing and 500 closed-loop steps, one core). The floors are
+# the two trivial predictors on the same windows: the training mean and the last
+# teacher-forced value.
 
 
 # %% tags=["hide-input"]
@@ -107,19 +109,16 @@ def stat(ev, key: str, digits: int = 3) -> str:
     return ev.summary[key].pm(digits)
 
 
+def valid_to_the_end(ev) -> int:
+    """Runs whose prediction was still valid at the last closed-loop step."""
+    return sum(r.metrics["valid_steps"] >= r.config.horizon for r in ev.records)
+
+
 for tau, group in cases.items():
     ref = best[group[0]].summary
     rows = [
-        ["floor: training mean", ref["floor_mean_accuracy_100"].pm(3), "–", "–", "–", "–", "–"],
-        [
-            "floor: last value",
-            ref["floor_last_value_accuracy_100"].pm(3),
-            "–",
-            "–",
-            "–",
-            "–",
-            "–",
-        ],
+        ["floor: training mean", ref["floor_mean_accuracy_100"].pm(3), *["–"] * 6],
+        ["floor: last value", ref["floor_last_value_accuracy_100"].pm(3), *["–"] * 6],
     ]
     for c in group:
         ev = best[c]
@@ -131,6 +130,7 @@ for tau, group in cases.items():
                 stat(ev, "nrmse_500"),
                 stat(ev, "js_500"),
                 stat(ev, "valid_lyapunov_times", 2),
+                f"{valid_to_the_end(ev)}/{ev.summary.n}",
                 f"{ev.summary.diverged}/{ev.summary.n}",
                 f"{wall:.2f}",
             ]
@@ -141,6 +141,7 @@ for tau, group in cases.items():
         "NRMSE T=500",
         "JS T=500",
         "valid time (Lyapunov times)",
+        "valid to the end",
         "diverged",
         "s per run",
     ]
@@ -158,6 +159,8 @@ ratio = np.mean([e.summary["valid_lyapunov_times"].mean for e in esn]) / np.mean
     [e.summary["valid_lyapunov_times"].mean for e in nwn]
 )
 glue("esn-ratio", f"{ratio:.1f}", display=False)
+censored = sum(valid_to_the_end(e) for e in esn)
+glue("esn-censored", f"{censored} of {sum(e.summary.n for e in esn)}", display=False)
 glue(
     "verdict",
     "on this task a software ESN of the same size, through the same protocol, keeps "
@@ -190,7 +193,9 @@ glue_figure("fig-baselines-horizon", figures.error_by_method(best, LAYOUT))
 # ## Reading the comparison
 #
 # The ESN tracks the truth for {glue:text}`lt-esn-18` Lyapunov times at τ = 18 and
-# {glue:text}`lt-esn-21` at τ = 21, about {glue:text}`esn-ratio` times as long as the
+# {glue:text}`lt-esn-21` at τ = 21 ({glue:text}`esn-censored` of its runs were still
+# valid at the end of the window, so these are lower bounds), at least
+# {glue:text}`esn-ratio` times as long as the
 # nanowire readouts ({glue:text}`lt-vn-18` and {glue:text}`lt-nonvn-18` at τ = 18 for
 # VN and non-VN). At T = 100 the ESN scores {glue:text}`acc-esn-18` and
 # {glue:text}`acc-esn-21`, against {glue:text}`acc-vn-18` / {glue:text}`acc-vn-21` for

@@ -97,7 +97,7 @@ def error_by_method(
         )
         top.set_xlabel("Lyapunov times", fontsize=8)
         ax.set(xlabel="horizon T (steps)", title=s.label, xscale="log", yscale="log")
-        ax.set_ylim(1e-3, 3)
+        ax.set_ylim(top=3)
     axes[0].set_ylabel("NRMSE over the first T steps (median, quartiles)")
     axes[-1].legend(fontsize=8, loc="lower right")
     return fig
