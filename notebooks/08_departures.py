@@ -297,23 +297,32 @@ glue("vn21-wide-se", f"{se21:.4f}", display=False)
 glue("vn21-wide-runs", f"{s21.n}", display=False)
 glue("vn21-goal-verdict", "reaches" if s21.mean >= goal else "falls short of", display=False)
 glue("vn21-goal-gap", f"{s21.mean - goal:+.4f}", display=False)
-glue("vn21-paper-gap", f"{(TARGET[0] - s21.mean) / se21:.1f}", display=False)
+gap = (TARGET[0] - s21.mean) / se21
 glue(
-    "vn21-verdict",
-    "on fresh realisations and windows, the tuned VN at τ = 21 reaches the paper's "
-    "spread; what stays below the paper is its mean, by an amount the factor studies do "
-    "not explain"
-    if s21.mean >= goal
-    else "with this profile's budget the tuned VN at τ = 21 stays below the paper's "
-    "mean − 1 s.d.; the factor studies find no protocol choice that would close the gap",
+    "vn21-paper-gap",
+    f"{abs(gap):.1f} standard errors {'below' if gap > 0 else 'above'} the paper's mean",
     display=False,
 )
+if s21.mean >= TARGET[0]:
+    verdict = "on fresh realisations and windows, the tuned VN at τ = 21 reaches the paper"
+elif s21.mean >= goal:
+    verdict = (
+        "on fresh realisations and windows, the tuned VN at τ = 21 is within the paper's "
+        "spread; what stays below the paper is its mean, by an amount the factor studies "
+        "do not explain"
+    )
+else:
+    verdict = (
+        "with this profile's budget the tuned VN at τ = 21 stays below the paper's "
+        "mean − 1 s.d.; the factor studies find no protocol choice that would close the gap"
+    )
+glue("vn21-verdict", verdict, display=False)
 
 # %% [markdown]
 # On {glue:text}`vn21-wide-runs` runs the tuned VN τ = 21 scores {glue:text}`vn21-wide`
 # (standard error {glue:text}`vn21-wide-se`): it {glue:text}`vn21-goal-verdict` the
 # paper's mean − 1 s.d., 0.864 ({glue:text}`vn21-goal-gap`), and it lies
-# {glue:text}`vn21-paper-gap` standard errors below the paper's mean, 0.8975. With the
+# {glue:text}`vn21-paper-gap`, 0.8975. With the
 # range of the whole rescaled series as the denominator (the other reading above) it
 # is higher still. **Verdict:** {glue:text}`vn21-verdict`.
 #
@@ -337,7 +346,7 @@ for c in CASES:
 display(Markdown(markdown_table(["case", "settings", "diverged by T=100", "by T=500"], rows)))
 
 # %% [markdown]
-# The bounded objective removed the systematic failure, but not every divergence. A
+# The bounded objective removed the systematic failure. A
 # trial is scored on {glue:text}`tuning-runs` runs, one per tuning realisation, and a
 # setting that leaves the attractor in a fraction $p$ of its runs passes all of them
 # with probability $(1 - p)^n$: for rare divergences the objective cannot tell it
@@ -363,14 +372,17 @@ n_table = PROFILE.n_eval_seeds * len(CASES)
 panels = {
     "a tuning trial": n_tune,
     "one case of Table 1": PROFILE.n_eval_seeds,
-    "all of Table 1": n_table,
+    "the paper's four cases": n_table,
 }
+# With no divergence seen, the odds are read at the interval's upper end.
+p_read = rate[0] if k else rate[2]
+glue("rate-read", "that rate" if k else "the interval's upper end", display=False)
 glue_figure("fig-bounded-odds", figures.bounded_odds(panels, rate))
 glue("tuning-runs", f"{n_tune}", display=False)
 glue("rate", f"{k}/{len(runs)} = {rate[0]:.3f}", display=False)
 glue("rate-ci", f"{rate[1]:.3f}–{rate[2]:.3f}", display=False)
-glue("pass-tuning", f"{all_bounded(rate[0], n_tune):.2f}", display=False)
-glue("pass-table", f"{all_bounded(rate[0], n_table):.2f}", display=False)
+glue("pass-tuning", f"{all_bounded(p_read, n_tune):.2f}", display=False)
+glue("pass-table", f"{all_bounded(p_read, n_table):.2f}", display=False)
 glue("table-runs", f"{n_table}", display=False)
 p90 = 1 - 0.9 ** (1 / n_table)  # the rate at which the whole table is bounded 9 times in 10
 glue("p90", f"{p90:.4f}", display=False)
@@ -379,15 +391,15 @@ glue("runs-p90", f"{runs_to_bound(p90):,}", display=False)
 # %% [markdown]
 # ```{glue:figure} fig-bounded-odds
 # :name: fig-bounded-odds
-# Chance that every run of a tuning trial, of one case of Table 1 and of the whole table
-# stays bounded, against the per-run divergence rate, with the rate measured on the
+# Chance that every run of a tuning trial, of one case of Table 1 and of the paper's
+# four cases stays bounded, against the per-run divergence rate, with the rate measured on the
 # two-window evaluations of the tuned settings (95 % interval shaded).
 # ```
 #
 # The tuned settings diverge within T = 500 in {glue:text}`rate` of these runs (95 %
-# interval {glue:text}`rate-ci`). At that rate a tuning trial passes all its runs with
-# probability {glue:text}`pass-tuning`, so the objective does not see it, while all
-# {glue:text}`table-runs` runs of Table 1 stay bounded with probability only
+# interval {glue:text}`rate-ci`). At {glue:text}`rate-read` a tuning trial passes all
+# its runs with probability {glue:text}`pass-tuning`, while all
+# {glue:text}`table-runs` runs of the paper's four cases stay bounded with probability
 # {glue:text}`pass-table`. For the whole table to be bounded 9 times in 10 the rate
 # would have to be below {glue:text}`p90`, and showing that (at 95 %) takes
 # {glue:text}`runs-p90` bounded runs of the chosen setting, two orders of magnitude

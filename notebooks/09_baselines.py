@@ -35,9 +35,8 @@
 # x_m = (1 - a)\, x_{m-1} + a \tanh\left(W x_{m-1} + w_\mathrm{in} u_m + b\right),
 # ```
 #
-# read out from its $N$ states. Its size is the network's ($N$ = the number of nodes,
-# 500 in the paper profile), so both have as many state variables per input; a
-# realisation is a new $W$, $w_\mathrm{in}$ and $b$.
+# read out from its $N$ states. It has as many units as the network has nodes (500 in
+# the paper profile); a realisation is a new $W$, $w_\mathrm{in}$ and $b$.
 #
 # The **next-generation reservoir computer** (NG-RC, NVAR)
 # {cite}`gauthierNextGeneration2021` has no reservoir at all: its features are a
@@ -200,7 +199,7 @@ glue_figure("fig-baselines-horizon", figures.error_by_method(best, LAYOUT))
 # VN and non-VN). At T = 100 the ESN scores {glue:text}`acc-esn-18` and
 # {glue:text}`acc-esn-21`, against {glue:text}`acc-vn-18` / {glue:text}`acc-vn-21` for
 # VN and {glue:text}`acc-nonvn-18` / {glue:text}`acc-nonvn-21` for non-VN. The NG-RC
-# sits in between: linear + quadratic {glue:text}`acc-nvar-18` / {glue:text}`acc-nvar-21`,
+# scores, linear + quadratic {glue:text}`acc-nvar-18` / {glue:text}`acc-nvar-21`,
 # linear + cubic {glue:text}`acc-nvar3-18` / {glue:text}`acc-nvar3-21`.
 #
 # **Verdict:** {glue:text}`verdict` (with this profile's budget). The paper compares its

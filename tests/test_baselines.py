@@ -126,3 +126,47 @@ def test_baseline_ridges_from_one_teacher_run_equal_separate_runs():
 def test_an_nvar_history_longer_than_the_washout_is_refused_by_name():
     with pytest.raises(NwnbookError, match="washout"):
         ExperimentConfig("nvar", 18, nvar_delays=5, nvar_stride=20, washout=50)
+
+
+@pytest.mark.parametrize(
+    "config",
+    [
+        ExperimentConfig("esn", 18, esn_units=30, esn_leak=0.5, **BASE),
+        ExperimentConfig("nvar", 18, nvar_delays=4, nvar_stride=5, **BASE),
+        ExperimentConfig("nvar3", 18, nvar_delays=1, **BASE),
+    ],
+    ids=["esn", "nvar", "nvar3-k1"],
+)
+def test_the_closed_loop_sees_the_features_teacher_forcing_would(config):
+    from nwnbook.task.reservoirs import make_reservoir
+
+    u = np.sin(np.arange(300) / 5.0)
+    m, h = 200, 50
+    whole = make_reservoir(config).teacher(u[: m + h])
+    looped = make_reservoir(config)
+    looped.teacher(u[:m])
+    seen = []
+
+    def feed_the_truth(features):  # the closed loop fed the true series back
+        seen.append(features)
+        return u[m + len(seen)]
+
+    looped.closed_loop(u[m], h, feed_the_truth)
+    assert np.allclose(np.array(seen), whole[m : m + h - 1], rtol=0, atol=1e-12)
+
+
+def test_a_restored_snapshot_repeats_the_closed_loop():
+    from nwnbook.task.reservoirs import make_reservoir
+
+    for config in (
+        ExperimentConfig("esn", 18, esn_units=30, **BASE),
+        ExperimentConfig("nvar", 18, nvar_delays=3, nvar_stride=2, **BASE),
+    ):
+        res = make_reservoir(config)
+        res.teacher(U[:100])
+        snap = res.snapshot()
+        first, again = [], []
+        res.closed_loop(0.1, 20, lambda f, out=first: out.append(f) or 0.05 * len(out))
+        res.restore(snap)
+        res.closed_loop(0.1, 20, lambda f, out=again: out.append(f) or 0.05 * len(out))
+        assert np.array_equal(np.array(first), np.array(again))

@@ -113,3 +113,16 @@ def test_a_run_another_evaluation_holds_is_copied_not_run_again(tmp_path):
 
 def test_iter_runs_of_nothing_yields_nothing():
     assert list(iter_runs([], workers=2)) == []
+
+
+def test_a_run_asked_for_by_two_new_evaluations_is_computed_once(tmp_path):
+    layout = ResultsLayout(tmp_path, "p")
+    a, b = run_cached([_plan("a", (1, 2)), _plan("b", (2,))], layout, 1, False)
+    assert b.records[0] == a.records[1] and b.provenance["runs_reused"] == 1
+    assert b.provenance["cpu_s"] == 0.0 and not b.damaged_runs(layout)
+
+
+def test_an_evaluation_plan_holds_its_runs_as_a_tuple():
+    configs = [CFG.with_seed(1)]
+    plan = EvaluationPlan("a", Case("nonvn", 18), configs, "t")
+    assert plan == EvaluationPlan("a", Case("nonvn", 18), tuple(configs), "t")

@@ -117,6 +117,9 @@ def make_esn(
     s_in = check_real("input_scaling", input_scaling, 0, 1e3)
     s_b = check_real("bias_scaling", bias_scaling, 0, 1e3)
     leak = check_real("leak", leak, 0, 1, low_open=True)
+    check_int("seed", seed, low=0)
+    if input_seed is not None:
+        check_int("input_seed", input_seed, low=0)
     rng = np.random.default_rng([seed, 0])
     per_row = max(1, round(density * units))
     rows = np.repeat(np.arange(units), per_row)

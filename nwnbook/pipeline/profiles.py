@@ -133,9 +133,9 @@ class Profile:
 
         The ``base`` preset (:func:`nwnbook.task.paper.preset`) is resized to the profile's
         network (an ESN gets as many units as the network has nodes; for smoke, the
-        training cap too), then ``params`` (searched
-        hyperparameters) override it. Tuning and evaluation both build their runs here,
-        so they cannot drift apart.
+        training cap too), then ``params`` (searched hyperparameters) override it, and an
+        NVAR's washout is raised to its delay line if shorter. Tuning and evaluation
+        both build their runs here, so they cannot drift apart.
         """
         cfg = preset(case.method, case.series, base)
         changes: dict = {
@@ -143,12 +143,18 @@ class Profile:
             "n_inputs": self.n_inputs,
             "horizon": horizon,
             "n_readout": min(cfg.n_readout, n_free(self.n_nodes, self.n_inputs, cfg.n_ground)),
-            "esn_units": self.n_nodes,  # an ESN as large as the network
         }
+        if case.method == "esn":
+            changes["esn_units"] = self.n_nodes  # an ESN as large as the network
         if self.max_t_train is not None:
             changes["t_train"] = min(cfg.t_train, self.max_t_train)
             changes["washout"] = min(cfg.washout, 50)
-        return replace(cfg, **{**changes, **(params or {})})
+        merged = {**changes, **(params or {})}
+        if case.method in ("nvar", "nvar3"):  # the washout covers the delay line
+            k = merged.get("nvar_delays", cfg.nvar_delays)
+            stride = merged.get("nvar_stride", cfg.nvar_stride)
+            merged["washout"] = max(merged.get("washout", cfg.washout), (k - 1) * stride)
+        return replace(cfg, **merged)
 
     def realisations(
         self,

@@ -129,6 +129,9 @@ class EvaluationPlan:
     params: dict | None = None
     base: str = "default"
 
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "configs", tuple(self.configs))
+
 
 def _reusable(plan: EvaluationPlan, layout: ResultsLayout) -> Evaluation | None:
     path = layout.evaluation(plan.name)
@@ -149,7 +152,7 @@ def _saved_runs(layout: ResultsLayout) -> dict[ExperimentConfig, tuple[RunRecord
     for path in sorted(layout.evaluations.glob("*.json")):
         try:
             ev = Evaluation.load(path)
-        except NwnbookError:
+        except NwnbookError:  # damaged, or not an evaluation at all
             continue
         if ev.damaged_runs(layout):
             continue
@@ -190,9 +193,11 @@ def run_cached(
     and an intact file, is copied rather than run again (``runs_reused`` counts them):
     a second window per realisation adds only the new windows' runs.
 
-    An evaluation's ``wall_s`` is the wall time from the previous evaluation's last run
-    (or the start) to its own; ``pooled_with`` names the evaluations that shared the
-    pool.
+    Runs come back in order, so an evaluation is saved once its own runs and those of
+    every plan before it are done. An evaluation's ``wall_s`` is the wall time from the
+    previous evaluation's save (or the start) to its own, ``cpu_s`` the CPU time of the
+    runs it computed itself (``runs_reused`` were copied or computed for an earlier plan
+    of the call), and ``pooled_with`` names the evaluations that shared the pool.
     """
     unique: dict[str, EvaluationPlan] = {}
     for plan in plans:
@@ -204,29 +209,58 @@ def run_cached(
     done = {} if force else {n: _reusable(p, layout) for n, p in unique.items()}
     todo = [p for n, p in unique.items() if done.get(n) is None]
     known = {} if force or not todo else _saved_runs(layout)
-    new = [(c, layout.runs(p.name)) for p in todo for c in p.configs if c not in known]
+    # Every copy is made before any run starts, so no new run can overwrite a source.
+    copied = {
+        (p.name, c): _copy_run(known[c], layout.runs(p.name))
+        for p in todo
+        for c in p.configs
+        if c in known
+    }
+    first: dict[ExperimentConfig, str] = {}  # each new configuration runs once
+    for p in todo:
+        for c in p.configs:
+            if c not in known:
+                first.setdefault(c, p.name)
     runs = iter_runs(
-        [c for c, _ in new], workers=workers, progress=progress, save_dir=[d for _, d in new]
+        list(first),
+        workers=workers,
+        progress=progress,
+        save_dir=[layout.runs(name) for name in first.values()],
     )
+    fresh: dict[ExperimentConfig, RunRecord] = {}
     names = [p.name for p in todo]
-    last, cpu_last = time.perf_counter(), cpu_clock()
-    for plan in todo:
-        records = [
-            _copy_run(known[c], layout.runs(plan.name)) if c in known else next(runs)
-            for c in plan.configs
-        ]
-        now, cpu_now = time.perf_counter(), cpu_clock()
-        done[plan.name] = _save(
-            plan,
-            records,
-            layout,
-            wall_s=now - last,
-            cpu_s=cpu_now - cpu_last,
-            pooled_with=[n for n in names if n != plan.name],
-            runs_reused=sum(c in known for c in plan.configs),
-        )
-        last, cpu_last = now, cpu_now
-    next(runs, None)  # lets the pool close and join
+    last = time.perf_counter()
+    try:
+        for plan in todo:
+            records = []
+            for c in plan.configs:
+                if (plan.name, c) in copied:
+                    records.append(copied[(plan.name, c)])
+                    continue
+                if c not in fresh:
+                    fresh[c] = next(runs)
+                if first[c] != plan.name:  # the same run asked for twice: copy the file
+                    src = layout.runs(first[c]) / fresh[c].file
+                    records.append(_copy_run((fresh[c], src), layout.runs(plan.name)))
+                else:
+                    records.append(fresh[c])
+            now = time.perf_counter()
+            computed = [
+                r for c, r in zip(plan.configs, records, strict=True) if first.get(c) == plan.name
+            ]
+            done[plan.name] = _save(
+                plan,
+                records,
+                layout,
+                wall_s=now - last,
+                cpu_s=float(sum(r.cpu_s for r in computed)),
+                pooled_with=[n for n in names if n != plan.name],
+                runs_reused=len(records) - len(computed),
+            )
+            last = now
+        next(runs, None)  # lets the pool close and join
+    finally:
+        runs.close()  # stops the pool if anything above failed
     return [done[p.name] for p in plans]
 
 
@@ -244,7 +278,6 @@ def _save(plan: EvaluationPlan, records: list, layout: ResultsLayout, **cost) ->
         summary=Summary.of(records),
         provenance=provenance(
             {"evaluation": plan.name, "source": plan.source, "profile": layout.profile},
-            run_cpu_s_total=float(sum(r.cpu_s for r in records)),
             **cost,
         ),
         reused=False,
@@ -372,7 +405,9 @@ def reproduce(
     wall0, cpu0 = time.perf_counter(), cpu_clock()
     steps: list[dict] = []
     evaluations: list[Evaluation] = []
-    for case in CASES + BASELINE_CASES:
+    # An NVAR has no random part: on one fixed window all its realisations are one run.
+    baselines = [c for c in BASELINE_CASES if prof.window_draw == "seeded" or c.method == "esn"]
+    for case in CASES + tuple(baselines):
         if "best" in sources:
             t0, c0 = time.perf_counter(), cpu_clock()
             summary = tune(

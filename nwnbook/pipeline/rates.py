@@ -35,7 +35,10 @@ def all_bounded(rate: float | np.ndarray, n: int) -> float | np.ndarray:
         Runs (>= 0).
     """
     check_int("n", n, low=0)
-    p = np.asarray(rate, dtype=float)
+    try:
+        p = np.asarray(rate, dtype=float)
+    except (TypeError, ValueError):
+        raise NwnbookError(f"rate must be a number or an array of numbers; got {rate!r}") from None
     if not np.all((p >= 0) & (p <= 1)):  # NaN fails too
         raise NwnbookError(f"rate must be in [0, 1]; got {rate!r}")
     out = (1.0 - p) ** n
@@ -74,6 +77,6 @@ def runs_to_bound(rate: float, confidence: float = 0.95) -> int:
     """Bounded runs in a row that show, at ``confidence``, a divergence rate below ``rate``:
     the smallest ``n`` with :math:`(1 - p)^n \\le 1 - c` (one-sided; about 3/p at 95 %,
     the rule of three)."""
-    check_real("rate", rate, 0, 1, low_open=True, high_open=True)
+    check_real("rate (> 1e-12)", rate, 1e-12, 1, high_open=True)
     check_real("confidence", confidence, 0, 1, low_open=True, high_open=True)
-    return math.ceil(math.log(1 - confidence) / math.log(1 - rate))
+    return math.ceil(math.log1p(-confidence) / math.log1p(-rate))

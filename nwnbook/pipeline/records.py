@@ -393,7 +393,7 @@ class Evaluation:
                     "matches its digest); delete it to recompute the evaluation"
                 )
             return cls.from_json(data)
-        except (json.JSONDecodeError, UnicodeDecodeError, KeyError, TypeError) as exc:
+        except (ValueError, UnicodeDecodeError, KeyError, TypeError, AttributeError) as exc:
             raise NwnbookError(f"{path} cannot be read as an evaluation: {exc!r}") from None
 
     def damaged_runs(self, layout) -> list[str]:

@@ -133,8 +133,9 @@ def bounded_odds(
     measured : tuple of float
         ``(rate, low, high)`` (:func:`nwnbook.pipeline.rates.rate_interval`).
     p_max : float
-        Right end of the rate axis.
+        Right end of the rate axis (widened to show the whole interval).
     """
+    p_max = min(1.0, max(p_max, 1.1 * measured[2]))
     p = np.linspace(0, p_max, 401)
     fig, ax = plt.subplots(figsize=(6.5, 3.4), constrained_layout=True)
     for label, n in runs.items():

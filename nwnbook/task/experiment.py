@@ -99,7 +99,8 @@ class ExperimentConfig:
     ----------
     method : {"nonvn", "vn", "esn", "nvar", "nvar3"}
         The paper's readouts of the nanowire network, or a software baseline
-        (:mod:`nwnbook.task.reservoirs`); fields of the other methods are ignored.
+        (:mod:`nwnbook.task.reservoirs`); the fields of other methods do not change the
+        run (they are still part of the configuration, so keep them at their defaults).
     series : SeriesSource or int
         The signal to predict (:mod:`nwnbook.task.series`); an integer is the delay of
         the Mackey–Glass map (18 or 21 in the paper; any integer >= 1).
@@ -341,7 +342,9 @@ class ExperimentResult:
         Teacher-forced one-step predictions of the fitted pairs (``t_train``, or
         ``t_train - washout`` with ``washout_in_train``).
     info : dict
-        Electrodes, readout nodes, network summary, solver statistics, wall time.
+        What the reservoir reports (:meth:`~nwnbook.task.reservoirs.Reservoir.info`: for
+        the nanowire methods electrodes, readout nodes, network summary and solver
+        statistics), the feature count, the ridge solver, the normaliser and wall time.
     """
 
     config: ExperimentConfig
@@ -475,8 +478,9 @@ def run_ridges(
     """:func:`run_experiment` for several ridge values from one teacher-forced simulation.
 
     The ridge ``lambda`` changes only the readout, not the reservoir: the washout and the
-    teacher-forced inputs are simulated once, the simulator is snapshotted
-    (:meth:`~nwnbook.model.simulate.Simulator.snapshot`) and each readout (one
+    teacher-forced inputs are run once, the reservoir is snapshotted
+    (:meth:`~nwnbook.task.reservoirs.Reservoir.snapshot`; for the nanowire methods
+    :meth:`~nwnbook.model.simulate.Simulator.snapshot`) and each readout (one
     :class:`~nwnbook.task.readout.RidgeProblem`, solved per ``lambda``) runs its own
     closed loop from the restored state. Each result equals, bit for bit,
     ``run_experiment(replace(config, ridge=r))``.

@@ -90,6 +90,15 @@ PAPER_PRESETS: dict[Case, ExperimentConfig] = {
 }
 """Paper section 2.5 (VN period T = 20 x dt with dt = 2.875 ms and 5.691 ms)."""
 
+_BASELINE_DEFAULTS = {
+    Case("esn", 18): dict(alpha=1.0, ridge=1e-8, esn_radius=0.9, esn_leak=1.0),
+    Case("esn", 21): dict(alpha=1.0, ridge=1e-8, esn_radius=0.9, esn_leak=0.3),
+    Case("nvar", 18): dict(ridge=1e-6, nvar_delays=4, nvar_stride=6),
+    Case("nvar", 21): dict(ridge=1e-6, nvar_delays=6, nvar_stride=6),
+    Case("nvar3", 18): dict(ridge=1e-6, nvar_delays=2, nvar_stride=9),
+    Case("nvar3", 21): dict(ridge=1e-4, nvar_delays=6, nvar_stride=1),
+}
+
 DEFAULTS: dict[Case, ExperimentConfig] = {
     Case("nonvn", 18): ExperimentConfig("nonvn", 18, alpha=0.5, ridge=1e-5, t_train=5000),
     Case("nonvn", 21): ExperimentConfig("nonvn", 21, alpha=1.0, ridge=1e-5, t_train=5000),
@@ -99,6 +108,10 @@ DEFAULTS: dict[Case, ExperimentConfig] = {
     Case("vn", 21): ExperimentConfig(
         "vn", 21, alpha=1.0, ridge=1e-3, t_train=3000, period=0.1, n_readout=450
     ),
+    **{
+        c: ExperimentConfig(c.method, c.series, t_train=5000, **kw)
+        for c, kw in _BASELINE_DEFAULTS.items()
+    },
 }
 """Defaults of ``nwnbook predict``: the best mean accuracy (T = 100) of small grids per
 case on exploration seeds 100-102, weighted centred input
@@ -106,25 +119,13 @@ case on exploration seeds 100-102, weighted centred input
 tau 18 / 21 (t_train 5,000); VN 0.849 / 0.825 with the paper's t_train = 1,000 and
 0.903 / 0.849 with t_train = 3,000, which the VN defaults therefore use (a departure
 from the paper's fixed 1,000: 20 x 450 = 9,000 features from 1,000 samples). Reported
-numbers use other seeds."""
-_BASELINE_DEFAULTS = {
-    Case("esn", 18): dict(alpha=1.0, ridge=1e-8, esn_radius=0.9, esn_leak=1.0),
-    Case("esn", 21): dict(alpha=1.0, ridge=1e-8, esn_radius=0.9, esn_leak=0.3),
-    Case("nvar", 18): dict(ridge=1e-6, nvar_delays=4, nvar_stride=6),
-    Case("nvar", 21): dict(ridge=1e-6, nvar_delays=6, nvar_stride=6),
-    Case("nvar3", 18): dict(ridge=1e-6, nvar_delays=2, nvar_stride=9),
-    Case("nvar3", 21): dict(ridge=1e-4, nvar_delays=6, nvar_stride=1),
-}
-DEFAULTS.update(
-    {
-        c: ExperimentConfig(c.method, c.series, t_train=5000, **kw)
-        for c, kw in _BASELINE_DEFAULTS.items()
-    }
-)
-"""The baselines' defaults: of small grids on exploration seeds 100-102, each run on its
-seed's window, the best mean accuracy (T = 100) among settings with no run diverging
-within T = 500 (``studies/explore_defaults.py --methods esn nvar nvar3``, 2026-12-17;
-record ``studies/results/2026-12-17-baseline-defaults.md``). An ESN of 500 units."""
+numbers use other seeds.
+
+The baselines' defaults (ESN of 500 units; t_train 5,000) are, of small grids on the
+same exploration seeds, each run on its seed's window, the best mean accuracy (T = 100)
+among settings with no run diverging within T = 500 (``studies/explore_defaults.py
+--methods esn nvar nvar3``, 2026-12-17; record
+``studies/results/2026-12-17-baseline-defaults.md``)."""
 
 
 PAPER_TABLE1: dict[Case, dict[str, tuple[float, float]]] = {
