@@ -28,8 +28,8 @@ __all__ = ["error_by_method", "error_curves"]
 
 
 def error_curves(ev: Evaluation, layout: ResultsLayout) -> tuple[np.ndarray, np.ndarray]:
-    """NRMSE over the first ``T`` steps of every run of ``ev``, and of predicting the
-    mean of the run's training targets, for ``T = 1 .. horizon``.
+    """NRMSE over the first T steps, for every horizon T, of every run of an evaluation
+    and of predicting the mean of the run's training targets.
 
     A diverged run scores :data:`~nwnbook.task.experiment.NRMSE_DIVERGED` from the step it
     was stopped on, as in the tables.
