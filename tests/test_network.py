@@ -85,6 +85,34 @@ def test_vectorised_intersections_match_a_pairwise_check():
     assert {tuple(e) for e in net.edges.tolist()} == expected
 
 
+def _all_pairs_crossings(ends):
+    """Every pair tested directly, with the wire drop's own arithmetic."""
+    p, r = ends[:, 0], ends[:, 1] - ends[:, 0]
+    i, j = np.triu_indices(len(ends), k=1)
+    rxs = r[i, 0] * r[j, 1] - r[i, 1] * r[j, 0]
+    q = p[j] - p[i]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = (q[:, 0] * r[j, 1] - q[:, 1] * r[j, 0]) / rxs
+        t = (q[:, 0] * r[i, 1] - q[:, 1] * r[i, 0]) / rxs
+    hit = (rxs != 0) & (s >= 0) & (s <= 1) & (t >= 0) & (t <= 1)
+    return np.column_stack([i[hit], j[hit]]), p[i[hit]] + s[hit, None] * r[i[hit]]
+
+
+def test_the_grid_search_finds_exactly_the_crossings_of_an_all_pairs_test():
+    from nwnbook.model.network import _intersections
+
+    rng = np.random.default_rng(5)
+    start = rng.uniform(0, 1000, (600, 2))
+    # Lengths from a few microns to most of the box: many cells per segment for some.
+    step = rng.normal(size=(600, 2)) * rng.choice([5.0, 100.0, 600.0], size=(600, 1))
+    step[:5] = [[50.0, 0.0]] * 5  # parallel, collinear-offset segments
+    ends = np.stack([start, start + step], axis=1)
+    want_pairs, want_points = _all_pairs_crossings(ends)
+    pairs, points = _intersections(ends)
+    assert len(want_pairs) > 1000
+    assert np.array_equal(pairs, want_pairs) and np.array_equal(points, want_points)
+
+
 def test_save_and_load_round_trip(tmp_path):
     net = paper_network(2, n_nodes=50)
     back = NanowireNetwork.load(net.save(tmp_path / "net.npz"))

@@ -22,6 +22,7 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numba
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.csgraph as csgraph
@@ -31,8 +32,9 @@ from ..errors import NwnbookError, check_int, check_memory
 from ..files import npz_path, open_npz
 
 BYTES_PER_WIRE = 16_000
-"""Working memory of the wire drop per wire (the block-wise crossing test), for the
-size checks that refuse a network this machine cannot hold."""
+"""Working memory of the wire drop per wire, with margin (cell lists, the crossing
+buffer of 64 crossings per wire, the network's arrays), for the size checks that refuse
+a network this machine cannot hold."""
 
 __all__ = [
     "BYTES_PER_WIRE",
@@ -158,7 +160,8 @@ class NanowireNetwork:
             raise NwnbookError(
                 "edges must satisfy i < j (no self-loops); use from_edges to normalise"
             )
-        if np.unique(edges, axis=0).shape[0] != edges.shape[0]:
+        key = edges[:, 0].astype(np.int64) * n + edges[:, 1]
+        if np.any(np.diff(key) <= 0) and np.unique(key).size != key.size:
             raise NwnbookError("edges must not repeat a node pair")
         n_comp = csgraph.connected_components(self.adjacency_sparse(edges, n), directed=False)[0]
         if n_comp != 1:
@@ -334,42 +337,96 @@ def _draw_wires(n: int, drop: WireDrop, rng: np.random.Generator) -> tuple[np.nd
     return centres, angles, lengths
 
 
-def _intersections(ends: np.ndarray, block: int = 256) -> tuple[np.ndarray, np.ndarray]:
-    """All crossings of the segments ``ends`` (n, 2, 2): pairs (E, 2) with i < j and points (E, 2).
+def _intersections(ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """All crossings of the segments ``ends`` (n, 2, 2): pairs (E, 2) with i < j, sorted,
+    and points (E, 2).
 
     Segment i is ``p_i + s r_i`` with s in [0, 1]; pairs i < j cross when the solution of
-    ``p_i + s r_i = p_j + t r_j`` has s, t in [0, 1]. Parallel pairs never cross. Rows
-    of ``i`` are processed in blocks against the pairs whose bounding boxes overlap, so
-    memory stays O(block * n).
+    ``p_i + s r_i = p_j + t r_j`` has s, t in [0, 1]. Parallel pairs never cross.
+
+    Only pairs whose bounding boxes overlap can cross, and those are found on a square
+    grid of cells as large as the mean segment length: each segment is listed in every
+    cell its box touches, and a pair is examined in the one cell that holds the lower
+    left corner of the overlap of the two boxes (both boxes touch it), so each pair is
+    examined once and the work grows with the number of segments times the local
+    density, not with its square (a compiled loop, :func:`_cell_crossings`). The same
+    arithmetic as a direct test of every pair, so the result is the same to the bit.
     """
+    n = len(ends)
     p = ends[:, 0, :]
     r = ends[:, 1, :] - ends[:, 0, :]
     lo, hi = ends.min(axis=1), ends.max(axis=1)
-    n = len(ends)
-    found_pairs, found_points = [], []
-    for start in range(0, n, block):
-        rows = np.arange(start, min(start + block, n))
-        cols = np.arange(start, n)
-        overlap = (
-            (lo[rows, None, 0] <= hi[None, cols, 0])
-            & (lo[None, cols, 0] <= hi[rows, None, 0])
-            & (lo[rows, None, 1] <= hi[None, cols, 1])
-            & (lo[None, cols, 1] <= hi[rows, None, 1])
-            & (rows[:, None] < cols[None, :])
+    empty = np.zeros((0, 2), dtype=np.int64), np.zeros((0, 2))
+    if n < 2:
+        return empty
+    cell = max(float(np.mean(np.hypot(r[:, 0], r[:, 1]))), 1e-12)
+    origin = lo.min(axis=0)
+    first = np.floor((lo - origin) / cell).astype(np.int64)
+    last = np.floor((hi - origin) / cell).astype(np.int64)
+    width = int(last[:, 0].max()) + 1
+    span = last - first + 1
+    per_wire = span[:, 0] * span[:, 1]
+    # Every (wire, cell) membership, wires in order within each cell.
+    wire = np.repeat(np.arange(n), per_wire)
+    k = np.arange(wire.size) - np.repeat(np.cumsum(per_wire) - per_wire, per_wire)
+    cx = first[wire, 0] + k % span[wire, 0]
+    cy = first[wire, 1] + k // span[wire, 0]
+    cell_id = cy * width + cx
+    order = np.argsort(cell_id * n + wire)
+    wire, cell_id = wire[order], cell_id[order]
+    starts = np.flatnonzero(np.r_[True, cell_id[1:] != cell_id[:-1]])
+    sizes = np.diff(np.r_[starts, wire.size])
+    capacity = 64 * n
+    while True:
+        pairs = np.empty((capacity, 2), dtype=np.int64)
+        points = np.empty((capacity, 2))
+        found = _cell_crossings(
+            wire, starts, sizes, cell_id, lo, hi, p, r, origin, cell, width, pairs, points
         )
-        ii, jj = np.nonzero(overlap)
-        i, j = rows[ii], cols[jj]
-        rxs = r[i, 0] * r[j, 1] - r[i, 1] * r[j, 0]
-        q = p[j] - p[i]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            s = (q[:, 0] * r[j, 1] - q[:, 1] * r[j, 0]) / rxs
-            t = (q[:, 0] * r[i, 1] - q[:, 1] * r[i, 0]) / rxs
-        hit = (rxs != 0) & (s >= 0) & (s <= 1) & (t >= 0) & (t <= 1)
-        found_pairs.append(np.column_stack([i[hit], j[hit]]))
-        found_points.append(p[i[hit]] + s[hit, None] * r[i[hit]])
-    pairs = np.concatenate(found_pairs) if found_pairs else np.zeros((0, 2), dtype=np.int64)
-    points = np.concatenate(found_points) if found_points else np.zeros((0, 2))
-    return pairs.astype(np.int64), points
+        if found <= capacity:
+            break
+        capacity = found
+    order = np.argsort(pairs[:found, 0] * n + pairs[:found, 1])
+    return pairs[:found][order], points[:found][order]
+
+
+@numba.njit(cache=True)
+def _cell_crossings(wire, starts, sizes, cell_id, lo, hi, p, r, origin, cell, width, pairs, points):
+    """The crossings of the wires listed in each cell (see :func:`_intersections`), written
+    into ``pairs`` and ``points`` while they fit; returns how many there are."""
+    found = 0
+    capacity = pairs.shape[0]
+    for g in range(starts.size):
+        s0 = starts[g]
+        here = cell_id[s0]
+        for a in range(s0, s0 + sizes[g]):
+            i = wire[a]
+            for b in range(a + 1, s0 + sizes[g]):
+                j = wire[b]
+                if lo[i, 0] > hi[j, 0] or lo[j, 0] > hi[i, 0]:
+                    continue
+                if lo[i, 1] > hi[j, 1] or lo[j, 1] > hi[i, 1]:
+                    continue
+                cx = np.floor((max(lo[i, 0], lo[j, 0]) - origin[0]) / cell)
+                cy = np.floor((max(lo[i, 1], lo[j, 1]) - origin[1]) / cell)
+                if int(cy) * width + int(cx) != here:
+                    continue  # the pair is examined in the cell of its overlap's corner
+                rxs = r[i, 0] * r[j, 1] - r[i, 1] * r[j, 0]
+                if rxs == 0:
+                    continue
+                q0 = p[j, 0] - p[i, 0]
+                q1 = p[j, 1] - p[i, 1]
+                s = (q0 * r[j, 1] - q1 * r[j, 0]) / rxs
+                t = (q0 * r[i, 1] - q1 * r[i, 0]) / rxs
+                if s < 0 or s > 1 or t < 0 or t > 1:
+                    continue
+                if found < capacity:
+                    pairs[found, 0] = i
+                    pairs[found, 1] = j
+                    points[found, 0] = p[i, 0] + s * r[i, 0]
+                    points[found, 1] = p[i, 1] + s * r[i, 1]
+                found += 1
+    return found
 
 
 def _wire_ends(centres: np.ndarray, angles: np.ndarray, lengths: np.ndarray) -> np.ndarray:
@@ -381,12 +438,15 @@ def _network_from_wires(
     centres: np.ndarray,
     ends: np.ndarray,
     keep: np.ndarray,
+    crossings: tuple[np.ndarray, np.ndarray],
     drop: WireDrop,
     seed: int | None,
     meta: dict,
 ) -> NanowireNetwork:
-    """Largest component of the wires ``keep`` as a network (nodes renumbered in draw order)."""
-    pairs, points = _intersections(ends[keep])
+    """Largest component of the wires ``keep`` (increasing indices) as a network (nodes
+    renumbered in draw order); ``crossings`` are the pairs and points of
+    :func:`_intersections` among those wires, numbered as in ``keep``."""
+    pairs, points = crossings
     n = len(keep)
     adj = NanowireNetwork.adjacency_sparse(pairs, n) if len(pairs) else sp.csr_matrix((n, n))
     _, labels = csgraph.connected_components(adj, directed=False)
@@ -439,51 +499,82 @@ def drop_wires(n_wires: int, seed: int, drop: WireDrop | None = None) -> Nanowir
     centres, angles, lengths = _draw_wires(n_wires, drop, rng)
     ends = _wire_ends(centres, angles, lengths)
     return _network_from_wires(
-        centres, ends, np.arange(n_wires), drop, seed, {"wires_dropped": n_wires}
+        centres,
+        ends,
+        np.arange(n_wires),
+        _intersections(ends),
+        drop,
+        seed,
+        {"wires_dropped": n_wires},
     )
 
 
 def _grow_connected(
     n_nodes: int, drop: WireDrop, rng: np.random.Generator
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple[np.ndarray, np.ndarray]]:
     """Wires of a pool added in draw order until the largest component has ``n_nodes``.
 
     A wire that would push the largest component past ``n_nodes`` is skipped. Returns
-    the pool's centres, ends and the indices of the kept wires.
+    the pool's centres, ends, the indices of the kept wires and the crossings among
+    them (:func:`_intersections`, renumbered as the kept wires).
     """
     pool = 2 * n_nodes + 50
     centres, angles, lengths = _draw_wires(pool, drop, rng)
     ends = _wire_ends(centres, angles, lengths)
-    pairs, _ = _intersections(ends)
-    neighbours: list[list[int]] = [[] for _ in range(pool)]
-    for a, b in pairs:
-        neighbours[b].append(a)  # a < b: b meets a when b is added
+    pairs, points = _intersections(ends)
+    # Wire b meets the earlier wires a of its pairs (a < b) when it is added.
+    by_later = np.argsort(pairs[:, 1], kind="stable")
+    earlier = pairs[by_later, 0]
+    indptr = np.r_[0, np.cumsum(np.bincount(pairs[:, 1], minlength=pool))]
+    kept = _grow(indptr, earlier, pool, n_nodes)
+    if kept.size == 0:
+        raise NwnbookError(
+            f"could not assemble {n_nodes} connected wires from a pool of {pool}; "
+            "the drop is too sparse (raise the density or length_mean)"
+        )
+    index = -np.ones(pool, dtype=np.int64)
+    index[kept] = np.arange(kept.size)
+    inside = (index[pairs[:, 0]] >= 0) & (index[pairs[:, 1]] >= 0)
+    return centres, ends, kept, (index[pairs[inside]], points[inside])
+
+
+@numba.njit(cache=True)
+def _grow(indptr, earlier, pool, n_nodes):
+    """Union-find over the pool in draw order (see :func:`_grow_connected`): the kept
+    wires, or an empty array when the largest component never reaches ``n_nodes``."""
     parent = np.arange(pool)
     size = np.ones(pool, dtype=np.int64)
-
-    def find(x: int) -> int:
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
-
-    kept: list[int] = []
-    kept_set: set[int] = set()
+    kept = np.zeros(pool, dtype=np.bool_)
+    roots = np.empty(pool, dtype=np.int64)
     for w in range(pool):
-        roots = {find(a) for a in neighbours[w] if a in kept_set}
-        if 1 + sum(int(size[r]) for r in roots) > n_nodes:
+        n_roots = 0
+        total = 1
+        for k in range(indptr[w], indptr[w + 1]):
+            a = earlier[k]
+            if not kept[a]:
+                continue
+            x = a
+            while parent[x] != x:
+                parent[x] = parent[parent[x]]
+                x = parent[x]
+            seen = False
+            for m in range(n_roots):
+                if roots[m] == x:
+                    seen = True
+                    break
+            if not seen:
+                roots[n_roots] = x
+                n_roots += 1
+                total += size[x]
+        if total > n_nodes:
             continue
-        for r in roots:
-            parent[r] = w
-            size[w] += size[r]
-        kept.append(w)
-        kept_set.add(w)
+        for m in range(n_roots):
+            parent[roots[m]] = w
+            size[w] += size[roots[m]]
+        kept[w] = True
         if size[w] == n_nodes:
-            return centres, ends, np.array(kept)
-    raise NwnbookError(
-        f"could not assemble {n_nodes} connected wires from a pool of {pool}; "
-        "the drop is too sparse (raise the density or length_mean)"
-    )
+            return np.flatnonzero(kept)
+    return np.empty(0, dtype=np.int64)
 
 
 def paper_network(
@@ -540,7 +631,7 @@ def paper_network(
         edge_target = PAPER_EDGES
     for attempt in range(max_attempts):
         rng = np.random.default_rng([seed, attempt])
-        centres, ends, kept = _grow_connected(n_nodes, drop, rng)
+        centres, ends, kept, crossings = _grow_connected(n_nodes, drop, rng)
         meta = {
             "wires_dropped": len(kept),
             "preset": "paper",
@@ -548,7 +639,7 @@ def paper_network(
             "edge_target": edge_target,
             "edge_tolerance": edge_tolerance,
         }
-        net = _network_from_wires(centres, ends, kept, drop, seed, meta)
+        net = _network_from_wires(centres, ends, kept, crossings, drop, seed, meta)
         if edge_target is None or abs(net.n_edges / edge_target - 1) <= edge_tolerance:
             return net
     raise NwnbookError(
