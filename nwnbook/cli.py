@@ -150,6 +150,7 @@ def _cmd_bench(args) -> int:
         steps=args.steps,
         seed=args.seed,
         processes=args.processes,
+        parallel_nodes=args.parallel_nodes,
         preconditioners=tuple(args.preconditioners),
         progress=(lambda _msg: None) if args.json else print,
     )
@@ -159,6 +160,8 @@ def _cmd_bench(args) -> int:
             "steps": args.steps,
             "seed": args.seed,
             "preconditioners": args.preconditioners,
+            "processes": args.processes,
+            "parallel_nodes": args.parallel_nodes,
         }
     )
     if args.out:
@@ -521,6 +524,12 @@ def build_parser() -> argparse.ArgumentParser:
         type=_positive_int,
         default=2,
         help="independent realisations run at once for the throughput line",
+    )
+    p.add_argument(
+        "--parallel-nodes",
+        type=_positive_int,
+        default=500,
+        help="network size of the throughput line (default 500)",
     )
     p.add_argument("--json", action="store_true", help="print the records as JSON")
     p.add_argument("--out", type=_out_file, help="also write the full result (JSON)")

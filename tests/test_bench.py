@@ -1,4 +1,4 @@
-"""The benchmark's drives (the benchmark itself is measured, never asserted)."""
+"""The benchmark's drives and the checks of a scaling line (speed is measured, never asserted)."""
 
 import numpy as np
 
@@ -23,3 +23,14 @@ def test_bench_drive_scales_with_its_amplitude():
 
 def test_operating_points_include_the_protocols_vn_substeps():
     assert [p.vn_substeps for p in OPERATING_POINTS].count(True) == 1
+
+
+def test_a_scaling_line_checks_kirchhoff_and_reports_its_peak_memory(monkeypatch):
+    from nwnbook.pipeline import bench
+
+    rec = bench._size_worker((60, 0, 0.05, 40, 20, 0))
+    assert rec["nodes"] == 60 and rec["steps_per_s"] > 0
+    assert rec["kcl_rel_residual"] <= 1e-9 and rec["max_rel_diff"] <= 1e-6
+    assert rec["peak_memory_bytes"] > 10 * 2**20 and rec["network_build_s"] >= 0
+    monkeypatch.setattr(bench, "DENSE_LIMIT", 50)  # above it: no dense comparison
+    assert bench._size_worker((60, 0, 0.05, 40, 20, 0))["max_rel_diff"] is None

@@ -4,8 +4,10 @@ Measured, never asserted: ``nwnbook bench`` (or ``benchmarks/bench_simulator.py`
 steps/s of :class:`nwnbook.model.simulate.Simulator` and of a plain reference loop (the full
 ``(N + K)`` MNA system with ``numpy.linalg.solve`` every step, conductance and state
 updates in NumPy, as in the group's code) in the same process with one BLAS thread,
-their ratio, and the largest relative difference of one-step node voltages computed
-from identical junction states.
+their ratio, the largest relative difference of one-step node voltages computed
+from identical junction states (up to :data:`DENSE_LIMIT` nodes) and, at every size,
+the largest Kirchhoff residual of a free node relative to the current the inputs
+inject. Each scaling size runs in a process of its own, which reports its peak memory.
 
 Operating points are set by the drive. The steady ones use the weighted input scheme's
 biases ``+-U(2.5 a, 5 a)`` (V) on 25 inputs with one ground, plus ``a * w_j * u(t)`` for
@@ -39,11 +41,15 @@ from ..model import (
     paper_network,
     update_state,
 )
+from ..model.laplacian import kcl_residual
 from ..model.mna import solve_mna_dense
 
 __all__ = ["OperatingPoint", "bench_drive", "format_table", "reference_steps", "run_benchmark"]
 
 N_INPUTS = 25
+DENSE_LIMIT = 5000
+"""Largest network whose one-step voltages are compared with the dense MNA solve (its
+matrix needs 8 N^2 bytes); above it only Kirchhoff's residual is checked."""
 
 
 @dataclass(frozen=True)
@@ -214,13 +220,18 @@ def _time_point(net, point, seed, dt, solver, warmup, steps, ref_steps, compare_
             ref_rates.append(n_ref / (time.perf_counter() - t0))
     on = _on_fraction(sim)
     tail = sim.run(drive[warmup + steps :], record=Record(conductance=True))
-    electrodes = np.concatenate([sim.inputs, sim.ground])
-    worst = 0.0
-    for k in range(compare_steps):
-        volts = np.concatenate([tail.electrode_voltages[k], np.zeros(sim.ground.size)])
-        ref = solve_mna_dense(tail.conductance[k], net.edges, net.n_nodes, electrodes, volts)
-        diff = np.max(np.abs(tail.node_voltages[k] - ref)) / np.max(np.abs(ref))
-        worst = max(worst, float(diff))
+    residual = kcl_residual(tail.node_voltages, tail.conductance, net.edges, sim.free)
+    injected = kcl_residual(tail.node_voltages, tail.conductance, net.edges, sim.inputs)
+    kcl = float(np.max(np.abs(residual).max(axis=1) / np.abs(injected).sum(axis=1)))
+    worst = None
+    if net.n_nodes <= DENSE_LIMIT:
+        electrodes = np.concatenate([sim.inputs, sim.ground])
+        worst = 0.0
+        for k in range(compare_steps):
+            volts = np.concatenate([tail.electrode_voltages[k], np.zeros(sim.ground.size)])
+            ref = solve_mna_dense(tail.conductance[k], net.edges, net.n_nodes, electrodes, volts)
+            diff = np.max(np.abs(tail.node_voltages[k] - ref)) / np.max(np.abs(ref))
+            worst = max(worst, float(diff))
     rate = float(np.median(rates))
     ref_rate = float(np.median(ref_rates)) if ref_rates else None
     return {
@@ -237,10 +248,38 @@ def _time_point(net, point, seed, dt, solver, warmup, steps, ref_steps, compare_
         "mean_iterations": float(np.concatenate(iterations).mean()),
         "refactors": sim.refactors - refactors0,
         "max_rel_diff": worst,
+        "kcl_rel_residual": kcl,
         "reference_steps_per_s": ref_rate,
         "reference_steps_per_s_rounds": ref_rates,
         "ratio": rate / ref_rate if ref_rate else None,
     }
+
+
+def _size_worker(args) -> dict:
+    """One scaling line at ``10% on`` in a process of its own, with its peak memory."""
+    import resource
+
+    from threadpoolctl import threadpool_limits
+
+    n, seed, dt, steps, warmup, ref_steps = args
+    with threadpool_limits(1):
+        t0 = time.perf_counter()
+        net = paper_network(seed, n_nodes=n)
+        build = time.perf_counter() - t0
+        few = max(20, min(steps, int(steps * 500 / n)))
+        rec = _time_point(
+            net,
+            OPERATING_POINTS[1],
+            seed,
+            dt,
+            SolverOptions(),
+            min(warmup, few),
+            few,
+            ref_steps if n <= 1000 else 0,
+            3,
+        )
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024  # kB on Linux
+    return {**rec, "network_build_s": build, "peak_memory_bytes": int(peak)}
 
 
 def _parallel_worker(args) -> float:
@@ -267,6 +306,7 @@ def run_benchmark(
     seed: int = 0,
     preconditioners=("chol32", "chol", "lowrank", "dense", "jacobi"),
     processes: int = 2,
+    parallel_nodes: int = 500,
     progress=print,
 ) -> dict:
     """Run the benchmark; returns ``{"records": [...], "sizes": [...], "parallel": {...}}``.
@@ -274,8 +314,8 @@ def run_benchmark(
     ``records`` hold one entry per (preconditioner, operating point) on the paper-size
     network with the reference's steps/s and the ratio; ``sizes`` the steps/s of the
     default solver at ``10% on`` for each size (the reference only up to 1,000 nodes);
-    ``parallel`` the aggregate steps/s of ``processes`` independent realisations, one
-    process each.
+    ``parallel`` the aggregate steps/s of ``processes`` independent realisations of
+    ``parallel_nodes`` nodes, one process each.
     """
     from threadpoolctl import threadpool_limits
 
@@ -297,30 +337,20 @@ def run_benchmark(
                 )
                 out["records"].append(rec)
                 progress(_row(rec))
-        for n in sizes:
-            size_net = paper_network(seed, n_nodes=n)
-            few = max(20, min(steps, int(steps * 500 / n)))
-            rec = _time_point(
-                size_net,
-                OPERATING_POINTS[1],
-                seed,
-                dt,
-                SolverOptions(),
-                min(warmup, few),
-                few,
-                ref_steps if n <= 1000 else 0,
-                3,
-            )
-            out["sizes"].append(rec)
-            progress(_row(rec))
+    ctx = mp.get_context("spawn")
+    for n in sizes:
+        with ctx.Pool(1) as pool:  # a fresh process: its peak memory is this size's
+            rec = pool.apply(_size_worker, ((n, seed, dt, steps, warmup, ref_steps),))
+        out["sizes"].append(rec)
+        progress(_row(rec))
     if processes > 1:
-        ctx = mp.get_context("spawn")
-        jobs = [(500, seed + k, dt, steps) for k in range(processes)]
+        jobs = [(parallel_nodes, seed + k, dt, steps) for k in range(processes)]
         t0 = time.perf_counter()
         with ctx.Pool(processes) as pool:
             rates = pool.map(_parallel_worker, jobs)
         out["parallel"] = {
             "processes": processes,
+            "nodes": parallel_nodes,
             "per_process_steps_per_s": rates,
             "aggregate_steps_per_s": float(sum(rates)),
             "wall_s": time.perf_counter() - t0,
@@ -334,16 +364,20 @@ def _row(rec: dict) -> str:
     ref = rec["reference_steps_per_s"]
     ref_txt = f"{ref:8.0f}" if ref else "       -"
     ratio = f"{rec['ratio']:6.1f}x" if rec["ratio"] else "      -"
+    diff = f"{rec['max_rel_diff']:9.1e}" if rec["max_rel_diff"] is not None else "        -"
+    peak = rec.get("peak_memory_bytes")
+    peak_txt = f"{peak / 2**20:8.0f}" if peak else "       -"
     return (
-        f"{rec['nodes']:6d} {rec['edges']:7d} {rec['operating_point']:>12s} "
-        f"{rec['on_fraction']:6.1%} {rec['preconditioner']:>8s} {rec['steps_per_s']:8.0f} "
+        f"{rec['nodes']:7d} {rec['edges']:9d} {rec['operating_point']:>12s} "
+        f"{rec['on_fraction']:6.1%} {rec['preconditioner']:>8s} {rec['steps_per_s']:8.1f} "
         f"{ref_txt} {ratio} {rec['mean_iterations']:6.2f} {rec['refactors']:5d} "
-        f"{rec['max_rel_diff']:9.1e}"
+        f"{diff} {rec['kcl_rel_residual']:9.1e} {peak_txt}"
     )
 
 
 HEADER = (
-    " nodes   edges        point    on%   solver  steps/s  ref/s    ratio  iters refac  rel.diff"
+    "  nodes     edges        point    on%   solver  steps/s    ref/s    ratio  iters refac"
+    "  rel.diff  KCL/I_in  peak MB"
 )
 
 
