@@ -159,7 +159,15 @@ ratio = np.mean([e.summary["valid_lyapunov_times"].mean for e in esn]) / np.mean
 )
 glue("esn-ratio", f"{ratio:.1f}", display=False)
 censored = sum(valid_to_the_end(e) for e in esn)
-glue("esn-censored", f"{censored} of {sum(e.summary.n for e in esn)}", display=False)
+n_esn = sum(e.summary.n for e in esn)
+glue(
+    "esn-censored",
+    f" ({censored} of its {n_esn} runs were still valid at the end of the window, so "
+    "these are lower bounds)"
+    if censored
+    else "",
+    display=False,
+)
 glue(
     "verdict",
     "on this task a software ESN of the same size, through the same protocol, keeps "
@@ -192,15 +200,14 @@ glue_figure("fig-baselines-horizon", figures.error_by_method(best, LAYOUT))
 # ## Reading the comparison
 #
 # The ESN tracks the truth for {glue:text}`lt-esn-18` Lyapunov times at τ = 18 and
-# {glue:text}`lt-esn-21` at τ = 21 ({glue:text}`esn-censored` of its runs were still
-# valid at the end of the window, so these are lower bounds), at least
-# {glue:text}`esn-ratio` times as long as the
-# nanowire readouts ({glue:text}`lt-vn-18` and {glue:text}`lt-nonvn-18` at τ = 18 for
-# VN and non-VN). At T = 100 the ESN scores {glue:text}`acc-esn-18` and
-# {glue:text}`acc-esn-21`, against {glue:text}`acc-vn-18` / {glue:text}`acc-vn-21` for
-# VN and {glue:text}`acc-nonvn-18` / {glue:text}`acc-nonvn-21` for non-VN. The NG-RC
-# scores, linear + quadratic {glue:text}`acc-nvar-18` / {glue:text}`acc-nvar-21`,
-# linear + cubic {glue:text}`acc-nvar3-18` / {glue:text}`acc-nvar3-21`.
+# {glue:text}`lt-esn-21` at τ = 21{glue:text}`esn-censored`, on average
+# {glue:text}`esn-ratio` times as long as the nanowire readouts
+# ({glue:text}`lt-vn-18` and {glue:text}`lt-nonvn-18` at τ = 18 for VN and non-VN).
+# At T = 100 the ESN scores {glue:text}`acc-esn-18` and {glue:text}`acc-esn-21`,
+# against {glue:text}`acc-vn-18` / {glue:text}`acc-vn-21` for VN and
+# {glue:text}`acc-nonvn-18` / {glue:text}`acc-nonvn-21` for non-VN. The NG-RC scores,
+# linear + quadratic {glue:text}`acc-nvar-18` / {glue:text}`acc-nvar-21`, linear +
+# cubic {glue:text}`acc-nvar3-18` / {glue:text}`acc-nvar3-21`.
 #
 # **Verdict:** {glue:text}`verdict` (with this profile's budget). The paper compares its
 # two readouts with each other and not with a software reservoir; its claim is that a
