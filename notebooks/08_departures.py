@@ -346,11 +346,11 @@ for c in CASES:
 display(Markdown(markdown_table(["case", "settings", "diverged by T=100", "by T=500"], rows)))
 
 # %% [markdown]
-# The bounded objective removed the systematic failure. A
-# trial is scored on {glue:text}`tuning-runs` runs, one per tuning realisation, and a
-# setting that leaves the attractor in a fraction $p$ of its runs passes all of them
-# with probability $(1 - p)^n$: for rare divergences the objective cannot tell it
-# from a setting that never does. The rate of the tuned settings has to be measured on
+# {glue:text}`bounded-lead` A trial is scored on {glue:text}`tuning-runs` runs, one
+# per tuning realisation, and a setting that leaves the attractor in a fraction $p$ of
+# its runs passes all of them with probability $(1 - p)^n$: for rare divergences the
+# objective cannot tell it from a setting that never does. The rate of the tuned
+# settings has to be measured on
 # many runs, which the two-window evaluations above provide.
 
 # %% tags=["hide-input"]
@@ -379,12 +379,22 @@ p_read = rate[0] if k else rate[2]
 glue("rate-read", "that rate" if k else "the interval's upper end", display=False)
 glue_figure("fig-bounded-odds", figures.bounded_odds(panels, rate))
 glue("tuning-runs", f"{n_tune}", display=False)
+early = sum(bool(r.metrics["diverged_100"]) for c in CASES for r in best[c].records)
+glue(
+    "bounded-lead",
+    "Scored this way, no tuned setting of this build leaves the attractor within the first "
+    "100 steps of an evaluation run, the failure the T = 100 objective allowed."
+    if early == 0
+    else f"Even scored this way, {early} tuned evaluation runs of this build leave the "
+    "attractor within the first 100 steps.",
+    display=False,
+)
 glue("rate", f"{k}/{len(runs)} = {rate[0]:.3f}", display=False)
 glue("rate-ci", f"{rate[1]:.3f}–{rate[2]:.3f}", display=False)
 glue("pass-tuning", f"{all_bounded(p_read, n_tune):.2f}", display=False)
 glue("pass-table", f"{all_bounded(p_read, n_table):.2f}", display=False)
 glue("table-runs", f"{n_table}", display=False)
-p90 = 1 - 0.9 ** (1 / n_table)  # the rate at which the whole table is bounded 9 times in 10
+p90 = 1 - 0.9 ** (1 / n_table)  # the rate at which the four cases are bounded 9 times in 10
 glue("p90", f"{p90:.4f}", display=False)
 glue("runs-p90", f"{runs_to_bound(p90):,}", display=False)
 
@@ -400,7 +410,7 @@ glue("runs-p90", f"{runs_to_bound(p90):,}", display=False)
 # interval {glue:text}`rate-ci`). At {glue:text}`rate-read` a tuning trial passes all
 # its runs with probability {glue:text}`pass-tuning`, while all
 # {glue:text}`table-runs` runs of the paper's four cases stay bounded with probability
-# {glue:text}`pass-table`. For the whole table to be bounded 9 times in 10 the rate
+# {glue:text}`pass-table`. For all of them to be bounded 9 times in 10 the rate
 # would have to be below {glue:text}`p90`, and showing that (at 95 %) takes
 # {glue:text}`runs-p90` bounded runs of the chosen setting, two orders of magnitude
 # more than a study runs per trial. **Verdict:** with an objective scored on a few

@@ -168,13 +168,15 @@ glue(
     else "",
     display=False,
 )
+if ratio >= 2:
+    verdict = "keeps its prediction several times longer than the nanowire readouts"
+elif ratio >= 1:
+    verdict = "does not keep its prediction much longer than the nanowire readouts"
+else:
+    verdict = "keeps its prediction for less time than the nanowire readouts"
 glue(
     "verdict",
-    "on this task a software ESN of the same size, through the same protocol, keeps "
-    "its prediction several times longer than the nanowire readouts"
-    if ratio >= 2
-    else "on this task a software ESN of the same size, through the same protocol, "
-    "does not keep its prediction much longer than the nanowire readouts",
+    f"on this task a software ESN of the same size, through the same protocol, {verdict}",
     display=False,
 )
 

@@ -126,3 +126,20 @@ def test_an_evaluation_plan_holds_its_runs_as_a_tuple():
     configs = [CFG.with_seed(1)]
     plan = EvaluationPlan("a", Case("nonvn", 18), configs, "t")
     assert plan == EvaluationPlan("a", Case("nonvn", 18), tuple(configs), "t")
+
+
+def test_evaluations_that_swap_runs_copy_each_from_the_others_old_file(tmp_path):
+    from dataclasses import replace
+
+    layout = ResultsLayout(tmp_path, "p")
+    slow, fast = replace(CFG, alpha=0.3), replace(CFG, alpha=0.5)
+
+    def plan(name, cfg):
+        return EvaluationPlan(name, Case("nonvn", 18), (cfg,), "t")
+
+    run_cached([plan("a", slow), plan("b", fast)], layout, 1, False)
+    # Same run file names, swapped configurations: each copy's source is the other's file.
+    a, b = run_cached([plan("a", fast), plan("b", slow)], layout, 1, False)
+    assert a.provenance["runs_reused"] == b.provenance["runs_reused"] == 1
+    assert not a.damaged_runs(layout) and not b.damaged_runs(layout)
+    assert a.load_run(a.records[0], layout).config.alpha == 0.5

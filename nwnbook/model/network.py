@@ -359,8 +359,12 @@ def _intersections(ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     empty = np.zeros((0, 2), dtype=np.int64), np.zeros((0, 2))
     if n < 2:
         return empty
-    cell = max(float(np.mean(np.hypot(r[:, 0], r[:, 1]))), 1e-12)
+    if not np.all(np.isfinite(ends)):
+        raise NwnbookError("wire ends must be finite numbers")
     origin = lo.min(axis=0)
+    extent = float(np.max(hi.max(axis=0) - origin))
+    # At least 2**-20 of the extent, so that cell numbers stay far from overflow.
+    cell = max(float(np.mean(np.hypot(r[:, 0], r[:, 1]))), extent * 2.0**-20, 1e-300)
     first = np.floor((lo - origin) / cell).astype(np.int64)
     last = np.floor((hi - origin) / cell).astype(np.int64)
     width = int(last[:, 0].max()) + 1
@@ -418,7 +422,7 @@ def _cell_crossings(wire, starts, sizes, cell_id, lo, hi, p, r, origin, cell, wi
                 q1 = p[j, 1] - p[i, 1]
                 s = (q0 * r[j, 1] - q1 * r[j, 0]) / rxs
                 t = (q0 * r[i, 1] - q1 * r[i, 0]) / rxs
-                if s < 0 or s > 1 or t < 0 or t > 1:
+                if not (0 <= s <= 1 and 0 <= t <= 1):
                     continue
                 if found < capacity:
                     pairs[found, 0] = i

@@ -25,11 +25,13 @@ from __future__ import annotations
 import itertools
 import multiprocessing as mp
 import os
+import sys
 import time
 from dataclasses import dataclass, replace
 
 import numpy as np
 
+from ..errors import check_int
 from ..model import (
     JunctionParams,
     NanowireNetwork,
@@ -263,6 +265,7 @@ def _size_worker(args) -> dict:
 
     n, seed, dt, steps, warmup, ref_steps = args
     with threadpool_limits(1):
+        paper_network(seed, n_nodes=10)  # loads the compiled wire drop outside the timing
         t0 = time.perf_counter()
         net = paper_network(seed, n_nodes=n)
         build = time.perf_counter() - t0
@@ -278,7 +281,8 @@ def _size_worker(args) -> dict:
             ref_steps if n <= 1000 else 0,
             3,
         )
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024  # kB on Linux
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    peak *= 1 if sys.platform == "darwin" else 1024  # bytes on macOS, kB elsewhere
     return {**rec, "network_build_s": build, "peak_memory_bytes": int(peak)}
 
 
@@ -319,6 +323,7 @@ def run_benchmark(
     """
     from threadpoolctl import threadpool_limits
 
+    check_int(f"parallel_nodes (>= {N_INPUTS + 2})", parallel_nodes, low=N_INPUTS + 2)
     out: dict = {"records": [], "sizes": [], "parallel": {}}
     with threadpool_limits(1):
         net = paper_network(seed)
@@ -356,7 +361,10 @@ def run_benchmark(
             "wall_s": time.perf_counter() - t0,
             "cpu_count": os.cpu_count(),
         }
-        progress(f"parallel: {processes} processes, aggregate {sum(rates):,.0f} steps/s")
+        progress(
+            f"parallel: {processes} processes at {parallel_nodes:,} nodes, "
+            f"aggregate {sum(rates):,.0f} steps/s"
+        )
     return out
 
 
@@ -392,7 +400,7 @@ def format_table(result: dict) -> str:
         lines += [
             "",
             (
-                f"{par['processes']} processes x 1 realisation: "
+                f"{par['processes']} processes x 1 realisation of {par['nodes']:,} nodes: "
                 + ", ".join(f"{r:,.0f}" for r in par["per_process_steps_per_s"])
                 + f" steps/s; aggregate {par['aggregate_steps_per_s']:,.0f} steps/s"
             ),

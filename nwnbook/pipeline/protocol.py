@@ -162,11 +162,22 @@ def _saved_runs(layout: ResultsLayout) -> dict[ExperimentConfig, tuple[RunRecord
     return out
 
 
+def _stage_copy(source: Path, folder: Path) -> list[tuple[Path, Path]]:
+    """Copy a run file next to its destination in ``folder`` under a temporary name;
+    ``[(temporary, destination)]`` (nothing when it is already there)."""
+    if source.parent == folder:  # a run of the evaluation being redone stays where it is
+        return []
+    folder.mkdir(parents=True, exist_ok=True)
+    dest = folder / source.name
+    incoming = dest.with_name(dest.name + ".incoming")
+    shutil.copyfile(source, incoming)
+    return [(incoming, dest)]
+
+
 def _copy_run(saved: tuple[RunRecord, Path], folder: Path) -> RunRecord:
     record, path = saved
-    if path.parent != folder:  # a run of the evaluation being redone stays where it is
-        folder.mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(path, folder / path.name)
+    for incoming, dest in _stage_copy(path, folder):
+        incoming.replace(dest)
     return record
 
 
@@ -209,13 +220,18 @@ def run_cached(
     done = {} if force else {n: _reusable(p, layout) for n, p in unique.items()}
     todo = [p for n, p in unique.items() if done.get(n) is None]
     known = {} if force or not todo else _saved_runs(layout)
-    # Every copy is made before any run starts, so no new run can overwrite a source.
-    copied = {
-        (p.name, c): _copy_run(known[c], layout.runs(p.name))
-        for p in todo
-        for c in p.configs
-        if c in known
-    }
+    # Every source is read before any destination is written (run files are named by
+    # method, series, seed and window only, so one copy could replace another's source),
+    # and before any new run starts.
+    copied, staged = {}, []
+    for p in todo:
+        for c in p.configs:
+            if c in known:
+                record, source = known[c]
+                staged += _stage_copy(source, layout.runs(p.name))
+                copied[(p.name, c)] = record
+    for incoming, dest in staged:
+        incoming.replace(dest)
     first: dict[ExperimentConfig, str] = {}  # each new configuration runs once
     for p in todo:
         for c in p.configs:
