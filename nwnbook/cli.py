@@ -141,7 +141,7 @@ def _cmd_bench(args) -> int:
     from .pipeline.bench import format_table, run_benchmark
     from .pipeline.provenance import provenance
 
-    for name in args.preconditioners:
+    for name in (*args.preconditioners, *args.size_preconditioners):
         SolverOptions(preconditioner=name)  # a clear error before anything runs
 
     sizes = tuple(args.sizes)
@@ -152,6 +152,7 @@ def _cmd_bench(args) -> int:
         processes=args.processes,
         parallel_nodes=args.parallel_nodes,
         preconditioners=tuple(args.preconditioners),
+        size_preconditioners=tuple(args.size_preconditioners),
         progress=(lambda _msg: None) if args.json else print,
     )
     result["provenance"] = provenance(
@@ -160,6 +161,7 @@ def _cmd_bench(args) -> int:
             "steps": args.steps,
             "seed": args.seed,
             "preconditioners": args.preconditioners,
+            "size_preconditioners": args.size_preconditioners,
             "processes": args.processes,
             "parallel_nodes": args.parallel_nodes,
         }
@@ -516,6 +518,12 @@ def build_parser() -> argparse.ArgumentParser:
         nargs="+",
         default=["chol32", "chol", "lowrank", "dense", "jacobi"],
         help="solvers timed at every operating point of the paper-size network",
+    )
+    p.add_argument(
+        "--size-preconditioners",
+        nargs="+",
+        default=["auto"],
+        help="solvers of the scaling lines (default: auto, the simulator's own choice)",
     )
     p.add_argument("--steps", type=_positive_int, default=600, help="timed steps per point")
     p.add_argument("--seed", type=_nonneg_int, default=0)

@@ -28,9 +28,18 @@ def test_operating_points_include_the_protocols_vn_substeps():
 def test_a_scaling_line_checks_kirchhoff_and_reports_its_peak_memory(monkeypatch):
     from nwnbook.pipeline import bench
 
-    rec = bench._size_worker((60, 0, 0.05, 40, 20, 0))
+    rec = bench._size_worker((60, 0, 0.05, 40, 20, 0, "auto", None))
     assert rec["nodes"] == 60 and rec["steps_per_s"] > 0
     assert rec["kcl_rel_residual"] <= 1e-9 and rec["max_rel_diff"] <= 1e-6
     assert rec["peak_memory_bytes"] > 10 * 2**20 and rec["network_build_s"] >= 0
     monkeypatch.setattr(bench, "DENSE_LIMIT", 50)  # above it: no dense comparison
-    assert bench._size_worker((60, 0, 0.05, 40, 20, 0))["max_rel_diff"] is None
+    again = bench._size_worker((60, 0, 0.05, 40, 20, 0, "auto", None))
+    assert again["max_rel_diff"] is None
+
+
+def test_scaling_lines_of_other_solvers_reuse_the_first_lines_amplitude():
+    from nwnbook.pipeline import bench
+
+    rec = bench._size_worker((400, 0, 0.05, 30, 20, 0, "amg", 0.01234))
+    assert rec["preconditioner"] == "amg" and rec["amplitude_V"] == 0.01234
+    assert rec["kcl_rel_residual"] <= 1e-9 and rec["max_rel_diff"] <= 1e-8

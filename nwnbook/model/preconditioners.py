@@ -29,15 +29,21 @@ time loop when it pays (:class:`nwnbook.model.simulate.SolverOptions`):
     where ``U^T P U`` needs only entries of ``P`` and the small ``m x m`` system is
     factored once per step (LAPACK ``getrf``). The other junctions' changes are below
     ``tol`` and are left to the CG iterations, which then converge in one or two steps.
+``amg``
+    A classical algebraic multigrid V-cycle (:mod:`nwnbook.model.multigrid`) whose
+    finest level follows the current conductances (for networks too large for a dense
+    factor).
 ``jacobi``
-    The diagonal of ``L_ff`` (for networks too large for a dense factor).
+    The diagonal of ``L_ff``.
 
 Every kind has its own state record (a NamedTuple class: :class:`CholState`,
 :class:`Chol32State`, :class:`LowRankState`, :class:`DenseState`,
-:class:`Dense32State`, :class:`JacobiState`), made by :func:`build` and used through
+:class:`Dense32State`, :class:`~nwnbook.model.multigrid.AmgState`,
+:class:`JacobiState`), made by :func:`build` and used through
 two compiled entry points that pick the kind's kernels from the record's class at
-compile time: ``prepare(state, g, fa, fb) -> status`` (once per solve step; nonzero
-asks for a refresh) and ``apply(state, diag, r, z)`` (``z = M^-1 r``).
+compile time: ``prepare(state, g, fa, fb) -> status`` (once per solve step: the
+low-rank correction, the multigrid's finest level; nonzero asks for a refresh) and
+``apply(state, diag, r, z)`` (``z = M^-1 r``).
 
 Examples
 --------
@@ -56,18 +62,19 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-import llvmlite.binding as llvm
 import numba
 import numpy as np
 import scipy.linalg
-from numba import types
-from numba.extending import get_cython_function_address, overload
+from numba.extending import overload
 
 from ..errors import NwnbookError
+from .blas import dgetrf, dgetrs, factor_solve
 from .laplacian import reduced_laplacian
+from .multigrid import AmgState, apply_amg, build_amg, prepare_amg
 
 __all__ = [
     "KINDS",
+    "AmgState",
     "Chol32State",
     "CholState",
     "Dense32State",
@@ -78,23 +85,6 @@ __all__ = [
     "build",
     "prepare",
 ]
-
-# BLAS/LAPACK from SciPy, bound by symbol name so that the compiled kernels stay
-# cacheable (the addresses are registered afresh in every process).
-for _lib, _name in (
-    ("blas", "dtrsv"),
-    ("blas", "strsv"),
-    ("lapack", "dgetrf"),
-    ("lapack", "dgetrs"),
-):
-    llvm.add_symbol(
-        f"nwnbook_{_name}", get_cython_function_address(f"scipy.linalg.cython_{_lib}", _name)
-    )
-_VP = types.voidptr
-_dtrsv = types.ExternalFunction("nwnbook_dtrsv", types.void(*[_VP] * 8))
-_strsv = types.ExternalFunction("nwnbook_strsv", types.void(*[_VP] * 8))
-_dgetrf = types.ExternalFunction("nwnbook_dgetrf", types.void(*[_VP] * 6))
-_dgetrs = types.ExternalFunction("nwnbook_dgetrs", types.void(*[_VP] * 9))
 
 
 class CholState(NamedTuple):
@@ -174,7 +164,7 @@ class LowRankState(NamedTuple):
     kind = "lowrank"
 
 
-_STATES = (CholState, Chol32State, LowRankState, DenseState, Dense32State, JacobiState)
+_STATES = (CholState, Chol32State, LowRankState, DenseState, Dense32State, AmgState, JacobiState)
 KINDS = tuple(cls.kind for cls in _STATES)
 """Names of the preconditioners."""
 
@@ -230,6 +220,8 @@ def build(
         raise NwnbookError(f"preconditioner must be one of {', '.join(KINDS)}; got {kind!r}")
     if kind == "jacobi":
         return JacobiState(n_free=int(n_f))
+    if kind == "amg":
+        return build_amg(g, edges, n_nodes, free)
     if kind in ("chol", "chol32"):
         precision = np.float64 if kind == "chol" else np.float32
         potrf = scipy.linalg.lapack.dpotrf if kind == "chol" else scipy.linalg.lapack.spotrf
@@ -288,28 +280,10 @@ def _apply_dense32(state, diag, r, z):  # pragma: no cover - compiled
     z[:] = np.dot(state.inverse, r32)
 
 
-@numba.njit(cache=True, inline="always")
-def _factor_solve(factor, arg, x):  # pragma: no cover - compiled
-    """x <- (L L^T)^-1 x by two BLAS triangular solves (single or double by ``factor``)."""
-    n, inc, lo, tr, no = (
-        arg[0:].ctypes,
-        arg[1:].ctypes,
-        arg[2:].ctypes,
-        arg[3:].ctypes,
-        arg[4:].ctypes,
-    )
-    if factor.itemsize == 4:
-        _strsv(lo, no, no, n, factor.ctypes, n, x.ctypes, inc)  # L w = x
-        _strsv(lo, tr, no, n, factor.ctypes, n, x.ctypes, inc)  # L^T x = w
-    else:
-        _dtrsv(lo, no, no, n, factor.ctypes, n, x.ctypes, inc)
-        _dtrsv(lo, tr, no, n, factor.ctypes, n, x.ctypes, inc)
-
-
 @numba.njit(cache=True)
 def _apply_chol(state, diag, r, z):  # pragma: no cover - compiled
     z[:] = r
-    _factor_solve(state.factor, state.blas_args, z)
+    factor_solve(state.factor, state.blas_args, z)
 
 
 @numba.njit(cache=True)
@@ -317,7 +291,7 @@ def _apply_chol32(state, diag, r, z):  # pragma: no cover - compiled
     w = state.work32
     for i in range(r.size):
         w[i] = r[i]
-    _factor_solve(state.factor, state.blas_args, w)
+    factor_solve(state.factor, state.blas_args, w)
     for i in range(r.size):
         z[i] = w[i]
 
@@ -370,7 +344,7 @@ def _prepare_lowrank(state, g, fa, fb):  # pragma: no cover - compiled
             lu[i, j] = d[i] * gram[i, j]
         lu[i, i] += 1.0
     mm = np.array([m], dtype=np.int32)
-    _dgetrf(mm.ctypes, mm.ctypes, lu.ctypes, iarg[2:].ctypes, piv.ctypes, iarg[0:].ctypes)
+    dgetrf(mm.ctypes, mm.ctypes, lu.ctypes, iarg[2:].ctypes, piv.ctypes, iarg[0:].ctypes)
     return 1 if iarg[0] != 0 else 0
 
 
@@ -388,7 +362,7 @@ def _apply_lowrank(state, diag, r, z):  # pragma: no cover - compiled
         t[i] = d[i] * (ya - yb)
     mm = np.array([m], dtype=np.int32)
     # lu holds the factors of (I + D G)^T in Fortran terms: solve with its transpose.
-    _dgetrs(
+    dgetrs(
         iarg[3:].ctypes,
         mm.ctypes,
         iarg[1:].ctypes,
@@ -418,9 +392,10 @@ _APPLY = {
     LowRankState: _apply_lowrank,
     DenseState: _apply_dense,
     Dense32State: _apply_dense32,
+    AmgState: apply_amg,
     JacobiState: _apply_jacobi,
 }
-_PREPARE = {LowRankState: _prepare_lowrank}
+_PREPARE = {LowRankState: _prepare_lowrank, AmgState: prepare_amg}
 
 
 def _state_class(state) -> type:
@@ -472,5 +447,5 @@ def apply(state, diag, r, z):  # pragma: no cover - compiled
 
 @numba.njit(cache=True)
 def prepare(state, g, fa, fb):  # pragma: no cover - compiled
-    """Per-step preparation (the low-rank correction); nonzero asks for a refresh."""
+    """Per-step preparation (low-rank correction, finest multigrid level); nonzero: refresh."""
     return _prepare_stub(state, g, fa, fb)

@@ -98,8 +98,12 @@ _REFRESH_FACTOR = {
     "lowrank": 1 / 4,
     "dense": 1 / 4,
     "dense32": 1 / 4,
+    "amg": 0.0,
     "jacobi": 0.0,
 }
+# The multigrid's refresh (pyamg's setup) and its V-cycle both cost time linear in the
+# network, so its refresh cost in PCG iterations is one number for every size.
+_AMG_REFRESH_ITERATIONS = 40.0
 
 
 @dataclass(frozen=True)
@@ -108,9 +112,12 @@ class SolverOptions:
 
     Parameters
     ----------
-    preconditioner : {"auto", "chol", "chol32", "lowrank", "dense", "dense32", "jacobi"}
+    preconditioner : {"auto", "chol", "chol32", "lowrank", "dense", "dense32", "amg", "jacobi"}
         See :mod:`nwnbook.model.preconditioners`. ``auto`` picks ``chol32`` up to 750 free
-        nodes and ``jacobi`` above.
+        nodes and ``jacobi`` above. ``amg`` (multigrid) needs 3-25 times fewer iterations
+        than ``jacobi`` from 5,000 to 100,000 nodes, but each costs about ten of Jacobi's,
+        and it was slower at every size measured
+        (``benchmarks/results-2026-12-17-sizes-amg.json``), so ``auto`` does not pick it.
     vtol : float or None
         Stop when the estimated voltage error ``max |M^-1 r|`` is at most ``vtol``
         times the largest electrode voltage magnitude of this or the previous step,
@@ -166,7 +173,10 @@ class SolverOptions:
         """The refresh cost (PCG iterations) used for ``n_free`` free nodes."""
         if self.refactor_cost is not None:
             return self.refactor_cost
-        return max(8.0, n_free * _REFRESH_FACTOR[self.resolve(n_free)])
+        kind = self.resolve(n_free)
+        if kind == "amg":
+            return _AMG_REFRESH_ITERATIONS
+        return max(8.0, n_free * _REFRESH_FACTOR[kind])
 
     def tolerance(self, n_free: int) -> float:
         """The ``vtol`` used for ``n_free`` free nodes."""
@@ -341,8 +351,10 @@ class SimulatorState:
         Junction states (V s) and conductances (S).
     v, v_probe : numpy.ndarray, shape (N,)
         Node voltages (V) of the last solve (the warm start) and of the probe.
-    excess : numpy.ndarray, shape (1,)
-        The refresh counter (PCG iterations beyond two per solve since the last refresh).
+    excess : numpy.ndarray, shape (2,)
+        The refresh counter (PCG iterations beyond the baseline per solve since the last
+        refresh) and the baseline (2, or for ``amg`` the first solve's count after a
+        refresh; -1 until that solve).
     preconditioner : NamedTuple or None
         The preconditioner state (:mod:`nwnbook.model.preconditioners`).
     refactors, steps_done : int
@@ -411,7 +423,7 @@ class Simulator:
         self._changed = np.zeros(e, dtype=np.int64)
         self._step = np.zeros(e)
         self._refresh_cost = self.solver.refresh_cost(self.free.size)
-        self._excess = np.zeros(1)
+        self._excess = np.zeros(2)
         self._pc: NamedTuple | None = None
         self.refactors = 0
         self.steps_done = 0
@@ -430,7 +442,8 @@ class Simulator:
             lowrank_max=opt.lowrank_max,
             lowrank_tol=opt.lowrank_tol,
         )
-        self._excess[:] = 0.0
+        self._excess[0] = 0.0
+        self._excess[1] = -1.0 if self.mode == "amg" else 2.0
         self.refactors += 1
 
     # ------------------------------------------------------------------ state
@@ -587,6 +600,7 @@ class Simulator:
             vtol=self.solver.tolerance(self.free.size),
             max_iter=self.solver.max_iter,
             refresh_cost=float(self._refresh_cost),
+            burst=np.inf if self.mode == "amg" else _MOVED_BURST * float(self._refresh_cost),
             refreshable=self.mode != "jacobi",
             want_probe=rec.want_probe,
         )
@@ -628,7 +642,8 @@ class LoopState(NamedTuple):
     g: np.ndarray
     """(E,) junction conductances (S)."""
     excess: np.ndarray
-    """(1,) PCG iterations beyond two per solve since the last refresh."""
+    """(2,) PCG iterations beyond the baseline per solve since the last refresh; the
+    baseline (negative: set by the next solve)."""
     work: np.ndarray
     """(6, n_f) PCG scratch."""
     changed: np.ndarray
@@ -648,6 +663,8 @@ class LoopSettings(NamedTuple):
     """PCG iteration cap."""
     refresh_cost: float
     """Refresh cost in PCG iterations."""
+    burst: float
+    """Junctions moved in one step that ask for a refresh (inf: never)."""
     refreshable: bool
     """Whether the preconditioner is refreshed (not for Jacobi)."""
     want_probe: bool
@@ -762,9 +779,10 @@ def _run_steps(drive, substeps, s0, row0, par, w, st, opt, pc, rec):  # pragma: 
     ``st`` the :class:`LoopState`, ``opt`` the :class:`LoopSettings`, ``pc`` the
     preconditioner state and ``rec`` the :class:`RecordArrays` (rows from ``row0``).
     Stops early with status 1 when the preconditioner asks for a refresh before a step
-    (:func:`nwnbook.model.preconditioners.prepare`) or once the iterations beyond two per
-    step, summed in ``excess[0]`` since the last refresh, reach ``refresh_cost``, or once
-    a step moves ``_MOVED_BURST * refresh_cost`` junctions by more than ``_MOVED_REL``; and
+    (:func:`nwnbook.model.preconditioners.prepare`) or once the iterations beyond the
+    baseline ``excess[1]`` per step (2; ``amg``: the first solve's after a refresh),
+    summed in ``excess[0]`` since the last refresh, reach ``refresh_cost``, or once a
+    step moves ``burst`` junctions by more than ``_MOVED_REL``; and
     with status 2, before touching the state, when a solve hits ``max_iter``.
     """
     v, v_probe, lam, g, excess, work = st.v, st.v_probe, st.lam, st.g, st.excess, st.work
@@ -833,9 +851,11 @@ def _run_steps(drive, substeps, s0, row0, par, w, st, opt, pc, rec):  # pragma: 
         if rec.junction_state.shape[0] > 0:
             rec.junction_state[row, :] = lam
         if opt.refreshable:
-            if its > 2:
-                excess[0] += its - 2
-            if excess[0] >= opt.refresh_cost or moved >= _MOVED_BURST * opt.refresh_cost:
+            if excess[1] < 0.0:
+                excess[1] = its
+            if its > excess[1]:
+                excess[0] += its - excess[1]
+            if excess[0] >= opt.refresh_cost or moved >= opt.burst:
                 return s + 1, _REFRESH
     return total, _DONE
 

@@ -190,18 +190,32 @@ def reference_steps(
     return out, lam
 
 
-def _time_point(net, point, seed, dt, solver, warmup, steps, ref_steps, compare_steps, rounds=3):
+def _time_point(
+    net,
+    point,
+    seed,
+    dt,
+    solver,
+    warmup,
+    steps,
+    ref_steps,
+    compare_steps,
+    rounds=3,
+    amplitude=None,
+):
     """Steps/s of the simulator and the reference at one operating point.
 
     The two are timed in ``rounds`` interleaved rounds (the machine's speed drifts) and
     the medians reported; the relative difference is the worst over ``compare_steps``
     live steps of the simulator against the dense solve of the same conductances.
+    ``amplitude`` (V): the drive amplitude of a steady point, if already found.
     """
     if point.vn_substeps:
         drive, dt, warmup = vn_substep_drive(steps + compare_steps)
         amplitude = float(np.max(np.abs(drive)))
     else:
-        amplitude = _amplitude_for(net, point, seed, dt, solver, warmup)
+        if amplitude is None:
+            amplitude = _amplitude_for(net, point, seed, dt, solver, warmup)
         drive = bench_drive(warmup + steps + compare_steps, amplitude, seed, dt)
     sim = _simulator(net, seed, dt, solver)
     sim.run(drive[:warmup], record=Record(nodes=None))
@@ -258,12 +272,16 @@ def _time_point(net, point, seed, dt, solver, warmup, steps, ref_steps, compare_
 
 
 def _size_worker(args) -> dict:
-    """One scaling line at ``10% on`` in a process of its own, with its peak memory."""
+    """One scaling line at ``10% on`` in a process of its own, with its peak memory.
+
+    ``args``: nodes, seed, dt (s), timed steps, warm-up steps, reference steps, the
+    preconditioner and the drive amplitude (V) of the point (None: find it).
+    """
     import resource
 
     from threadpoolctl import threadpool_limits
 
-    n, seed, dt, steps, warmup, ref_steps = args
+    n, seed, dt, steps, warmup, ref_steps, kind, amplitude = args
     with threadpool_limits(1):
         paper_network(seed, n_nodes=10)  # loads the compiled wire drop outside the timing
         t0 = time.perf_counter()
@@ -275,11 +293,12 @@ def _size_worker(args) -> dict:
             OPERATING_POINTS[1],
             seed,
             dt,
-            SolverOptions(),
+            SolverOptions(preconditioner=kind),
             min(warmup, few),
             few,
             ref_steps if n <= 1000 else 0,
             3,
+            amplitude=amplitude,
         )
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     peak *= 1 if sys.platform == "darwin" else 1024  # bytes on macOS, kB elsewhere
@@ -311,13 +330,16 @@ def run_benchmark(
     preconditioners=("chol32", "chol", "lowrank", "dense", "jacobi"),
     processes: int = 2,
     parallel_nodes: int = 500,
+    size_preconditioners=("auto",),
     progress=print,
 ) -> dict:
     """Run the benchmark; returns ``{"records": [...], "sizes": [...], "parallel": {...}}``.
 
     ``records`` hold one entry per (preconditioner, operating point) on the paper-size
-    network with the reference's steps/s and the ratio; ``sizes`` the steps/s of the
-    default solver at ``10% on`` for each size (the reference only up to 1,000 nodes);
+    network with the reference's steps/s and the ratio; ``sizes`` the steps/s at
+    ``10% on`` for each size and each of ``size_preconditioners`` (``auto``: the default
+    solver), all on the drive amplitude the first of them finds (the reference only up
+    to 1,000 nodes);
     ``parallel`` the aggregate steps/s of ``processes`` independent realisations of
     ``parallel_nodes`` nodes, one process each.
     """
@@ -344,10 +366,14 @@ def run_benchmark(
                 progress(_row(rec))
     ctx = mp.get_context("spawn")
     for n in sizes:
-        with ctx.Pool(1) as pool:  # a fresh process: its peak memory is this size's
-            rec = pool.apply(_size_worker, ((n, seed, dt, steps, warmup, ref_steps),))
-        out["sizes"].append(rec)
-        progress(_row(rec))
+        amplitude = None
+        for kind in size_preconditioners:
+            job = (n, seed, dt, steps, warmup, ref_steps, kind, amplitude)
+            with ctx.Pool(1) as pool:  # a fresh process: its peak memory is this line's
+                rec = pool.apply(_size_worker, (job,))
+            amplitude = rec["amplitude_V"]
+            out["sizes"].append(rec)
+            progress(_row(rec))
     if processes > 1:
         jobs = [(parallel_nodes, seed + k, dt, steps) for k in range(processes)]
         t0 = time.perf_counter()
@@ -393,7 +419,7 @@ def format_table(result: dict) -> str:
     """The benchmark as a plain-text table."""
     lines = ["Paper-size network (one BLAS thread):", HEADER]
     lines += [_row(r) for r in result["records"]]
-    lines += ["", "Scaling at '10% on' (default solver):", HEADER]
+    lines += ["", "Scaling at '10% on':", HEADER]
     lines += [_row(r) for r in result["sizes"]]
     par = result.get("parallel") or {}
     if par:
