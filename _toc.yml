@@ -23,6 +23,7 @@ parts:
       - file: notebooks/09_baselines
       - file: notebooks/07_open_questions
       - file: notebooks/08_departures
+      - file: notebooks/10_large_networks
   - caption: Reproducibility
     chapters:
       - file: reproduction

@@ -46,7 +46,14 @@ from ..model import (
 from ..model.laplacian import kcl_residual
 from ..model.mna import solve_mna_dense
 
-__all__ = ["OperatingPoint", "bench_drive", "format_table", "reference_steps", "run_benchmark"]
+__all__ = [
+    "OperatingPoint",
+    "bench_drive",
+    "format_table",
+    "reference_steps",
+    "run_benchmark",
+    "scaling_rows",
+]
 
 N_INPUTS = 25
 DENSE_LIMIT = 5000
@@ -390,6 +397,44 @@ def run_benchmark(
         progress(
             f"parallel: {processes} processes at {parallel_nodes:,} nodes, "
             f"aggregate {sum(rates):,.0f} steps/s"
+        )
+    return out
+
+
+def scaling_rows(lines: list[dict]) -> list[dict]:
+    """The scaling lines of a bench result with their costs per step and per junction.
+
+    Parameters
+    ----------
+    lines : list of dict
+        ``result["sizes"]`` of :func:`run_benchmark`.
+
+    Returns
+    -------
+    list of dict
+        Per line, sorted by nodes then solver: ``nodes``, ``edges``, ``solver``,
+        ``steps_per_s``, ``iterations`` (PCG per step), ``ms_per_step``,
+        ``ns_per_junction_step`` (the step's time over the junction count),
+        ``ms_per_iteration`` (the step's time over its iterations, the junction pass
+        included), ``kcl`` (the largest Kirchhoff residual of a free node over the
+        injected current) and ``peak_mb`` (the line's process, MB).
+    """
+    out = []
+    for r in sorted(lines, key=lambda r: (r["nodes"], r["preconditioner"])):
+        ms = 1e3 / r["steps_per_s"]
+        out.append(
+            {
+                "nodes": r["nodes"],
+                "edges": r["edges"],
+                "solver": r["preconditioner"],
+                "steps_per_s": r["steps_per_s"],
+                "iterations": r["mean_iterations"],
+                "ms_per_step": ms,
+                "ns_per_junction_step": 1e6 * ms / r["edges"],
+                "ms_per_iteration": ms / max(r["mean_iterations"], 1.0),
+                "kcl": r["kcl_rel_residual"],
+                "peak_mb": r.get("peak_memory_bytes", 0) / 2**20,
+            }
         )
     return out
 

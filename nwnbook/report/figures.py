@@ -13,7 +13,8 @@ module lists its own):
 - :mod:`nwnbook.report.tuning`: the Optuna studies (chapter 5);
 - :mod:`nwnbook.report.sizes`: the studies beyond the paper (chapter 7);
 - :mod:`nwnbook.report.departures`: the departures from the paper (chapter 8);
-- :mod:`nwnbook.report.baselines`: the software baselines (chapter 9).
+- :mod:`nwnbook.report.baselines`: the software baselines (chapter 9);
+- :mod:`nwnbook.report.speed`: the simulator's cost against the network size (chapter 10).
 """
 
 from __future__ import annotations
@@ -36,6 +37,7 @@ from .prediction import (
     training_and_autonomy,
 )
 from .sizes import accuracy_against_readout, accuracy_against_size
+from .speed import speed_against_size
 from .tuning import hyperparameter_slices, optimisation_history
 
 __all__ = [
@@ -56,6 +58,7 @@ __all__ = [
     "paper_comparison",
     "phase_portraits",
     "spectra",
+    "speed_against_size",
     "training_and_autonomy",
     "window_ranges",
     "wire_drop",
