@@ -125,22 +125,30 @@ glue("cost-growth", f"{growth:.1f}", display=False)
 glue("fewer-range", f"{min(fewer):.0f}–{max(fewer):.0f}", display=False)
 glue("vcycle-range", f"{min(vcycle):.0f}–{max(vcycle):.0f}", display=False)
 glue("slower-range", f"{min(slower):.1f}–{max(slower):.1f}", display=False)
-glue("amg-iter-range", f"{min(a['iterations'] for a in amg):.0f}–"
-     f"{max(a['iterations'] for a in amg):.0f}", display=False)
+glue(
+    "amg-iter-range",
+    f"{min(a['iterations'] for a in amg):.0f}–{max(a['iterations'] for a in amg):.0f}",
+    display=False,
+)
 glue("large-best", f"{best_large['steps_per_s']:.2f}", display=False)
 glue("large-best-solver", best_large["solver"], display=False)
 glue("large-shortfall", f"{TARGET_RATE / best_large['steps_per_s']:.0f}", display=False)
-glue("large-iteration-ms", f"{by[(TARGET_NODES, 'jacobi')]['ms_per_iteration']:.1f}",
-     display=False)
-glue("large-budget-iterations",
-     f"{1e3 / TARGET_RATE / by[(TARGET_NODES, 'jacobi')]['ms_per_iteration']:.0f}",
-     display=False)
+glue("large-iteration-ms", f"{by[(TARGET_NODES, 'jacobi')]['ms_per_iteration']:.1f}", display=False)
+glue(
+    "large-budget-iterations",
+    f"{1e3 / TARGET_RATE / by[(TARGET_NODES, 'jacobi')]['ms_per_iteration']:.0f}",
+    display=False,
+)
 glue("kcl-worst", f"{max(r['kcl'] for r in rows):.1e}", display=False)
 glue("peak-worst", f"{max(r['peak_mb'] for r in rows):,.0f}", display=False)
 par = bench.get("parallel") or {}
-glue("par-line", f"{par['processes']} processes at {par['nodes']:,} nodes: "
-     + " and ".join(f"{x:.1f}" for x in par["per_process_steps_per_s"])
-     + f" steps/s, {par['aggregate_steps_per_s']:.1f} together", display=False)
+glue(
+    "par-line",
+    f"{par['processes']} processes at {par['nodes']:,} nodes: "
+    + " and ".join(f"{x:.1f}" for x in par["per_process_steps_per_s"])
+    + f" steps/s, {par['aggregate_steps_per_s']:.1f} together",
+    display=False,
+)
 
 # %% [markdown]
 # ## What the measurements say
@@ -172,22 +180,111 @@ glue("par-line", f"{par['processes']} processes at {par['nodes']:,} nodes: "
 # at {glue:text}`peak-worst` MB. Throughput with more than one process:
 # {glue:text}`par-line`.
 #
-# ## What was tried
+# ## Past the switching transient
 #
-# Besides the solvers in the figure, these were measured on the same
-# networks (20,000 and 100,000 nodes) and not kept:
+# At 5,000 nodes and up the bench warms a network up for only 20–60 steps, to keep
+# the bisection on the drive amplitude affordable. So its large-size lines catch
+# thousands of junctions switching every step, which a preconditioner built a few
+# steps earlier does not know. `studies/large_network_solvers.py` measures the
+# candidates past that transient instead:
 #
-# - **A sparse direct factor** (CHOLMOD through `cholespy`) at 20,000 nodes: 1.9 s to
-#   factor and 11 ms to apply. The switching junctions make a stale factor need 10–15
-#   iterations within two steps, so it did not beat Jacobi.
-# - **Smoothed-aggregation multigrid.** Its iterations grew from ~20 at 20,000 nodes
-#   to 60–110 at 100,000.
-# - **Dropping small entries of the coarse operators.** It lost positive definiteness.
-# - **A warm start extrapolated along the drive.** It saved ~8 % of Jacobi's
-#   iterations and none of the multigrid's.
-# - **Reordering the nodes for locality** (reverse Cuthill–McKee). It gave +16 % at
-#   100,000 nodes and −3 % at 20,000.
+# - the network is driven for 120 steps (20,000 nodes) or 100 steps (100,000 nodes);
+# - every candidate is built once, at the first recorded step, and kept;
+# - each later step is solved again from the simulator's warm start with the
+#   simulator's stopping rule.
 #
-# A looser solver tolerance is the remaining lever, and `SolverOptions.vtol` sets it.
-# The residuals above are six orders below the 1e-9 bound, but the trajectories'
-# sensitivity to the tolerance has not been studied here. The defaults stay.
+# Candidates that are not in the package are measured there too: pyamg's own V-cycle
+# with every level stale, smoothed aggregation, and an exact sparse Cholesky factor
+# (CHOLMOD through `cholespy`). So is a warm start extrapolated along the drive
+# (`+x`).
+
+# %% tags=["hide-input"]
+STUDY = Path("../studies/results")
+study_rows = []
+for n in (20_000, 100_000):
+    rec = json.loads((STUDY / f"2026-12-17-large-network-solvers-{n}.json").read_text())
+    for c in rec["candidates"]:
+        done = [i for i in c["iterations"] if i >= 0]
+        mean = sum(done) / len(done) if done else float("nan")
+        per_step = mean * (c["apply_ms"] + rec["scipy_matvec_ms"])
+        study_rows.append(
+            [
+                f"{n:,}",
+                f"{rec['on_fraction']:.1%}",
+                f"{sum(rec['moved_per_step']) / len(rec['moved_per_step']):.0f}",
+                c["candidate"],
+                f"{c['setup_s']:.2f}",
+                f"{c['apply_ms']:.2f}",
+                f"{mean:.0f}",
+                f"{len(c['iterations']) - len(done)} of {len(c['iterations'])}",
+                f"{per_step:,.0f}",
+            ]
+        )
+study = {}
+for n in (20_000, 100_000):
+    rec = json.loads((STUDY / f"2026-12-17-large-network-solvers-{n}.json").read_text())
+    for c in rec["candidates"]:
+        done = [i for i in c["iterations"] if i >= 0]
+        study[n, c["candidate"]] = {
+            "its": done,
+            "mean": sum(done) / max(len(done), 1),
+            "iteration_ms": c["apply_ms"] + rec["scipy_matvec_ms"],
+            "setup_s": c["setup_s"],
+            "apply_ms": c["apply_ms"],
+        }
+for n in (20_000, 100_000):
+    for name in ("amg", "jacobi", "sa"):
+        c = study[n, name]
+        glue(f"st-{name}-{n}-ms", f"{c['mean'] * c['iteration_ms']:,.0f}", display=False)
+    glue(
+        f"st-ratio-{n}",
+        f"{study[n, 'amg']['iteration_ms'] / study[n, 'jacobi']['iteration_ms']:.0f}",
+        display=False,
+    )
+    glue(f"st-sa-{n}", f"{study[n, 'sa']['mean']:.0f}", display=False)
+glue("st-amg-20000", f"{study[20_000, 'amg']['mean']:.0f}", display=False)
+big = study[100_000, "amg"]["its"]
+glue("st-amg-100000", f"{min(big)}–{max(big)}", display=False)
+glue("st-chol-setup", f"{study[100_000, 'chol']['setup_s']:.0f}", display=False)
+glue("st-chol-apply", f"{study[100_000, 'chol']['apply_ms']:.0f}", display=False)
+saving = [
+    1 - study[n, k + "+x"]["mean"] / study[n, k]["mean"]
+    for n in (20_000, 100_000)
+    for k in ("jacobi", "amg")
+]
+glue("st-extrapolation", f"{min(saving):.0%}–{max(saving):.0%}", display=False)
+header = ["nodes", "on", "junctions moved a step", "candidate", "set-up (s)"]
+header += ["ms per application", "iterations a step", "not converged in 1,000"]
+header += ["≈ ms a step (iterations × (application + mat-vec))"]
+display(Markdown(markdown_table(header, study_rows)))
+
+# %% [markdown]
+# Past the transient, the package's multigrid (`amg`) holds about
+# {glue:text}`st-amg-20000` iterations a step at 20,000 nodes on a hierarchy 20 steps
+# old, and {glue:text}`st-amg-100000` at 100,000. But one of its iterations costs as
+# much as {glue:text}`st-ratio-20000` Jacobi iterations at 20,000 nodes and
+# {glue:text}`st-ratio-100000` at 100,000. So a step takes about
+# {glue:text}`st-amg-20000-ms` ms against Jacobi's {glue:text}`st-jacobi-20000-ms` at
+# 20,000 nodes, and {glue:text}`st-amg-100000-ms` against
+# {glue:text}`st-jacobi-100000-ms` at 100,000.
+#
+# - **pyamg's cycle with every level stale (`rs-stale`) and the exact sparse factor
+#   (`chol`)** hold at 20,000 nodes, where few junctions switch a step. At 100,000
+#   nodes the junctions that switch after the set-up leave them hundreds of iterations
+#   from convergence, or unconverged after 1,000. The factor also takes
+#   {glue:text}`st-chol-setup` s to build there and {glue:text}`st-chol-apply` ms a
+#   solve.
+# - **Smoothed aggregation (`sa`)** has the cheapest cycle. It about matches Jacobi at
+#   20,000 nodes ({glue:text}`st-sa-20000-ms` against
+#   {glue:text}`st-jacobi-20000-ms` ms a step, driven from Python). At 100,000 nodes
+#   it needs {glue:text}`st-sa-100000` iterations, for {glue:text}`st-sa-100000-ms`
+#   ms a step.
+# - **The extrapolated warm start** saves {glue:text}`st-extrapolation` of the
+#   iterations.
+#
+# None of them is kept as the default.
+#
+# The remaining lever is a looser solver tolerance (`SolverOptions.vtol`). The
+# Kirchhoff residuals of the bench are more than three orders of magnitude below the
+# 1e-9 bound, but how the trajectories depend on the tolerance has not been studied
+# here. The defaults stay.

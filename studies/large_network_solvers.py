@@ -9,7 +9,8 @@ the first recorded step, and kept for the rest (stale, as between refreshes in t
 time loop). Each recorded step is then solved again from the simulator's warm start
 (the previous step's voltages) by one conjugate-gradient loop in Python with the
 simulator's stopping rule (estimated error ``max |M^-1 r|`` at most ``1e-10`` of the
-electrode voltage scale), and the iterations counted:
+electrode voltage scale), and the iterations counted (-1: not converged within 1,000;
+the mean is over the converged steps):
 
 ``jacobi``
     the diagonal of the current ``L_ff`` (fresh at every step);
@@ -220,13 +221,15 @@ def main() -> None:
     rows = []
     for name, its in counts.items():
         base = name.removesuffix("+x")
+        done = [i for i in its if i >= 0]
         rows.append(
             {
                 "candidate": name,
                 "setup_s": cands[base][0],
                 "apply_ms": apply_ms[base],
                 "iterations": its,
-                "mean_iterations": float(np.mean(its)),
+                "mean_iterations": float(np.mean(done)) if done else None,
+                "not_converged": len(its) - len(done),
             }
         )
     result = {
@@ -243,12 +246,13 @@ def main() -> None:
         f"{net.n_nodes:,} nodes, {net.n_edges:,} junctions, {on:.1%} on, "
         f"{np.mean(moved):.0f} junctions moved a step, L_ff mat-vec {matvec_ms:.2f} ms"
     )
-    print("| candidate | set-up s | ms per application | iterations per step (mean) | first 8 |")
+    print("| candidate | set-up s | ms per application | iterations per step | not converged |")
     print("|---|---|---|---|---|")
     for row in rows:
+        mean = row["mean_iterations"]
         print(
             f"| {row['candidate']} | {row['setup_s']:.2f} | {row['apply_ms']:.2f} | "
-            f"{row['mean_iterations']:.1f} | {row['iterations'][:8]} |"
+            f"{'-' if mean is None else f'{mean:.1f}'} | {row['not_converged']} |"
         )
     if args.out:
         args.out.write_text(json.dumps(result, indent=2))

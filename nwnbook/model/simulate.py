@@ -114,9 +114,9 @@ class SolverOptions:
     ----------
     preconditioner : {"auto", "chol", "chol32", "lowrank", "dense", "dense32", "amg", "jacobi"}
         See :mod:`nwnbook.model.preconditioners`. ``auto`` picks ``chol32`` up to 750 free
-        nodes and ``jacobi`` above. ``amg`` (multigrid) needs 3-25 times fewer iterations
-        than ``jacobi`` from 5,000 to 100,000 nodes, but each costs about ten of Jacobi's,
-        and it was slower at every size measured
+        nodes and ``jacobi`` above. ``amg`` (multigrid) needs 4-7 times fewer iterations
+        than ``jacobi`` from 5,000 to 100,000 nodes, but each costs 11-12 of Jacobi's,
+        and it was 1.8-2.8 times slower at every size measured
         (``benchmarks/results-2026-12-17-sizes-amg.json``), so ``auto`` does not pick it.
     vtol : float or None
         Stop when the estimated voltage error ``max |M^-1 r|`` is at most ``vtol``
