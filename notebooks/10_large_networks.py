@@ -24,7 +24,7 @@
 # 500 to 100,000 nodes.
 #
 # Every simulated step costs one pass over the junctions (their voltages, the state
-# update of {eq}`eq-lambda`, the conductances that changed) and one Kirchhoff solve
+# update of {eq}`eq-junction-state`, the conductances that changed) and one Kirchhoff solve
 # {eq}`eq-kirchhoff` by preconditioned conjugate gradients (PCG), warm-started from the
 # previous step. Each PCG iteration is one more pass over the junctions (a product
 # with $L_{ff}$) plus the preconditioner. So the cost of a step is about
@@ -162,10 +162,9 @@ glue(
 # **Multigrid.** The V-cycle needs {glue:text}`fewer-range` times fewer iterations than
 # Jacobi ({glue:text}`amg-iter-range` a step), but one of its iterations costs as much
 # as {glue:text}`vcycle-range` of Jacobi's: two Gauss–Seidel sweeps, a residual and the
-# transfers on the finest level, plus the coarse levels. Those are dense in this
-# network: each node touches ~44 junctions, and the first coarse level has about 150
-# entries a row. The Ruge–Stüben hierarchy also loses accuracy when junctions switch,
-# which forces new set-ups. So it is {glue:text}`slower-range` times slower than Jacobi
+# transfers on the finest level, plus the coarse levels, which are denser than the
+# network itself (each node touches ~44 junctions). The Ruge–Stüben hierarchy also
+# loses accuracy when junctions switch, which forces new set-ups. So it is {glue:text}`slower-range` times slower than Jacobi
 # at every size measured. That is why `auto` does not choose it.
 #
 # **The target.** The fastest solver at 100,000 nodes runs
@@ -183,9 +182,10 @@ glue(
 # ## Past the switching transient
 #
 # At 5,000 nodes and up the bench warms a network up for only 20–60 steps, to keep
-# the bisection on the drive amplitude affordable. So its large-size lines catch
-# thousands of junctions switching every step, which a preconditioner built a few
-# steps earlier does not know. `studies/large_network_solvers.py` measures the
+# the bisection on the drive amplitude affordable. So its large-size lines fall in the
+# first steps after the drive switches on, while many junctions switch every step,
+# which a preconditioner built a few steps earlier does not know (the multigrid is
+# rebuilt 5–12 times in the 23 steps of those lines). `studies/large_network_solvers.py` measures the
 # candidates past that transient instead:
 #
 # - the network is driven for 120 steps (20,000 nodes) or 100 steps (100,000 nodes);

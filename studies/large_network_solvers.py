@@ -8,8 +8,10 @@ voltages and conductances are kept. Every candidate preconditioner is built once
 the first recorded step, and kept for the rest (stale, as between refreshes in the
 time loop). Each recorded step is then solved again from the simulator's warm start
 (the previous step's voltages) by one conjugate-gradient loop in Python with the
-simulator's stopping rule (estimated error ``max |M^-1 r|`` at most ``1e-10`` of the
-electrode voltage scale), and the iterations counted (-1: not converged within 1,000;
+simulator's stopping rule: estimated error ``max |M^-1 r|`` at most ``vtol`` of the
+electrode voltage scale, with the simulator's ``vtol`` (1e-12 for Jacobi, whose
+estimate falls short of the true error, 1e-10 for the multigrid and for every candidate
+outside the package). The iterations are counted (-1: not converged within 1,000;
 the mean is over the converged steps):
 
 ``jacobi``
@@ -18,7 +20,8 @@ the mean is over the converged steps):
     nwnbook's multigrid (:mod:`nwnbook.model.multigrid`: Ruge–Stüben, direct
     interpolation, finest level on the current conductances);
 ``rs-stale``
-    pyamg's Ruge–Stüben hierarchy with every level, the finest too, at the first step;
+    pyamg's Ruge–Stüben hierarchy (its default, classical interpolation) with every
+    level, the finest too, at the first step;
 ``sa``
     pyamg's smoothed aggregation with its finest level on the current conductances;
 ``chol``
@@ -48,12 +51,13 @@ import numpy as np
 import scipy.sparse as sp
 from threadpoolctl import threadpool_limits
 
-from nwnbook.model import Record, Simulator, choose_electrodes, paper_network
+from nwnbook.model import Record, Simulator, SolverOptions, choose_electrodes, paper_network
 from nwnbook.model.multigrid import apply_amg, build_amg, prepare_amg
 from nwnbook.pipeline.bench import bench_drive
 from nwnbook.pipeline.provenance import provenance
 
 VTOL = 1e-10
+"""Tolerance of the candidates outside the package."""
 
 
 def _laplacians(net, free, electrodes, g):
@@ -181,6 +185,9 @@ def main() -> None:
         starts = np.vstack([v_prev[None], res.node_voltages[:-1]])
         a0, _ = _laplacians(net, free, electrodes, g_all[0])
         cands = _candidates(net, free, g_all[0], a0)
+        tolerance = {
+            k: SolverOptions(preconditioner=k).tolerance(free.size) for k in ("jacobi", "amg")
+        }
         moved = [
             int(np.sum(np.abs(g_all[k + 1] - g_all[k]) > 0.5 * g_all[k]))
             for k in range(args.steps - 1)
@@ -198,12 +205,11 @@ def main() -> None:
             extrapolated = starts[k] + alpha * (starts[k] - starts[k - 1])
             for name, (_, factory) in cands.items():
                 apply = factory(a, g_all[k])
-                counts.setdefault(name, []).append(
-                    _pcg(a, b, starts[k][free].copy(), apply, VTOL * scale)
-                )
+                tol = scale * tolerance.get(name, VTOL)
+                counts.setdefault(name, []).append(_pcg(a, b, starts[k][free].copy(), apply, tol))
                 if name in ("jacobi", "amg"):
                     counts.setdefault(name + "+x", []).append(
-                        _pcg(a, b, extrapolated[free].copy(), apply, VTOL * scale)
+                        _pcg(a, b, extrapolated[free].copy(), apply, tol)
                     )
                 if k == 1:
                     r = np.ones(free.size)
@@ -239,6 +245,7 @@ def main() -> None:
         "warmup_s": warm_s,
         "moved_per_step": moved,
         "scipy_matvec_ms": matvec_ms,
+        "tolerance": {**tolerance, "others": VTOL},
         "candidates": rows,
         "provenance": provenance(vars(args) | {"out": str(args.out)}),
     }

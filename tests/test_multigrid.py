@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from nwnbook.errors import NwnbookError
 from nwnbook.model import preconditioners
 from nwnbook.model.electrodes import choose_electrodes
 from nwnbook.model.junction import conductance
@@ -44,11 +45,13 @@ def _operator(state, diag):
 
 
 def test_the_vcycle_is_a_symmetric_positive_definite_operator(network):
+    # on a finest level that has moved on from the conductances of the coarse levels
     _inputs, _ground, w, g, _ = _problem(network)
+    g_new = conductance(np.random.default_rng(9).uniform(-0.015, 0.015, network.n_edges))
     state = build_amg(g, network.edges, network.n_nodes, w.free, max_coarse=20)
     assert state.n_levels >= 3
-    prepare_amg(state, g, w.fa, w.fb)
-    lff = reduced_laplacian(g, network.edges, network.n_nodes, w.free)
+    prepare_amg(state, g_new, w.fa, w.fb)
+    lff = reduced_laplacian(g_new, network.edges, network.n_nodes, w.free)
     m = _operator(state, np.diag(lff).copy())
     np.testing.assert_allclose(m, m.T, rtol=0, atol=1e-9 * np.abs(m).max())
     assert np.linalg.eigvalsh((m + m.T) / 2).min() > 0
@@ -109,7 +112,6 @@ def test_the_multigrid_simulator_keeps_kirchhoff_and_refreshes_by_its_own_baseli
         sim = Simulator(network, inputs, ground, 0.05, solver=SolverOptions(preconditioner=kind))
         runs[kind] = sim.run(drive, record=Record(nodes="all", conductance=True))
         if kind == "amg":
-            assert sim._excess[1] >= 1  # the first solve after the last refresh set it
             assert sim.refactors >= 2
     amg = runs["amg"]
     residual = kcl_residual(amg.node_voltages, amg.conductance, network.edges, sim.free)
@@ -120,3 +122,33 @@ def test_the_multigrid_simulator_keeps_kirchhoff_and_refreshes_by_its_own_baseli
     np.testing.assert_allclose(
         amg.node_voltages[:4], runs["chol"].node_voltages[:4], rtol=0, atol=1e-10
     )
+
+
+@pytest.mark.parametrize(("kind", "baseline"), [("amg", None), ("chol", 2.0)])
+def test_the_refresh_baseline_is_the_first_solve_for_multigrid_and_two_otherwise(
+    network, kind, baseline
+):
+    inputs, ground = choose_electrodes(network.n_nodes, 8, 0)
+    sim = Simulator(network, inputs, ground, 0.05, solver=SolverOptions(preconditioner=kind))
+    first = sim.run(np.full((1, inputs.size), 0.2), record=Record(nodes=None)).iterations[0]
+    assert first > 2 or kind == "chol"
+    assert sim._excess[1] == (max(first, 1) if baseline is None else baseline)
+
+
+def test_a_multilevel_snapshot_continues_bit_for_bit(network):
+    inputs, ground = choose_electrodes(network.n_nodes, 8, 0)
+    sim = Simulator(network, inputs, ground, 0.05, solver=SolverOptions(preconditioner="amg"))
+    drive = 0.1 * np.random.default_rng(4).uniform(0.5, 1.0, (30, inputs.size))
+    sim.run(drive[:10], record=Record(nodes=None))
+    assert sim._pc.n_levels >= 2
+    state = sim.snapshot()
+    first = sim.run(drive[10:], record=Record(nodes="all")).node_voltages
+    sim.restore(state)
+    again = sim.run(drive[10:], record=Record(nodes="all")).node_voltages
+    np.testing.assert_array_equal(first, again)
+
+
+def test_duplicate_junctions_between_two_free_nodes_are_refused():
+    edges = np.array([[0, 1], [1, 2], [1, 2], [2, 3]])
+    with pytest.raises(NwnbookError, match="more than one junction"):
+        build_amg(np.ones(4), edges, 4, free=np.array([1, 2]))

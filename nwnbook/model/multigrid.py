@@ -47,6 +47,7 @@ import numpy as np
 import scipy.linalg
 import scipy.sparse as sp
 
+from ..errors import NwnbookError
 from .blas import factor_solve
 
 __all__ = ["AmgState", "apply_amg", "build_amg", "prepare_amg"]
@@ -85,7 +86,8 @@ class AmgState(NamedTuple):
     p_col: np.ndarray
     p_val: np.ndarray
     coarse: np.ndarray
-    """(m, m) Cholesky factor of the coarsest matrix, as :func:`_factor_solve` reads it."""
+    """(m, m) Cholesky factor of the coarsest matrix, as
+    :func:`nwnbook.model.blas.factor_solve` reads it."""
     blas_args: np.ndarray
     x: np.ndarray
     """(sum n_l,) work: solutions."""
@@ -102,10 +104,13 @@ def _fine_pattern(fa: np.ndarray, fb: np.ndarray, n_f: int):
     both = np.flatnonzero((fa >= 0) & (fb >= 0))
     rows = np.concatenate([fa[both], fb[both]])
     cols = np.concatenate([fb[both], fa[both]])
-    junction = np.concatenate([both, both]).astype(np.float64)  # exact below 2**53
+    # junction + 1 (exact in float64 below 2**53): no entry is an explicit zero
+    junction = np.concatenate([both, both]).astype(np.float64) + 1.0
     m = sp.coo_matrix((junction, (rows, cols)), shape=(n_f, n_f)).tocsr()
+    if m.nnz != rows.size:
+        raise NwnbookError("the network joins some pair of free nodes by more than one junction")
     m.sort_indices()
-    return m.indptr.astype(np.int64), m.indices.astype(np.int64), m.data.astype(np.int64)
+    return m.indptr.astype(np.int64), m.indices.astype(np.int64), m.data.astype(np.int64) - 1
 
 
 def build_amg(
@@ -124,8 +129,10 @@ def build_amg(
     edges, n_nodes, free
         The network's edges (E, 2), its size and the free nodes (n_f,).
     max_coarse : int
-        Unknowns of the coarsest level (solved by a dense Cholesky factor); with
-        ``n_f <= max_coarse`` the V-cycle is that exact solve.
+        Unknowns of the coarsest level (solved by a dense Cholesky factor). With
+        ``n_f <= max_coarse`` the V-cycle is that factor of ``L_ff(g0)`` alone, exact
+        at ``g0`` and, like ``chol``, stale between refreshes (the current
+        conductances of the finest level then go unused).
     """
     import pyamg
 

@@ -121,19 +121,24 @@ class SolverOptions:
     vtol : float or None
         Stop when the estimated voltage error ``max |M^-1 r|`` is at most ``vtol``
         times the largest electrode voltage magnitude of this or the previous step,
-        and at least ``vtol`` x 1 uV. ``None`` (default): 1e-10 with a factor or an
-        inverse, whose estimate is close to the true error (the bench finds node
-        voltages within ~1e-10, relative, of the dense solve), and 1e-12 with Jacobi,
+        and at least ``vtol`` x 1 uV. ``None`` (default): 1e-10 with a factor, an
+        inverse or the multigrid, whose estimate is close to the true error (the bench
+        finds node voltages within ~1e-10, relative, of the dense solve; 1.5e-10 with
+        the multigrid at 5,000 nodes), and 1e-12 with Jacobi,
         whose estimate falls short of the error by a factor that grows with the
         network (2.2e-9 at 5,000 nodes with 1e-10, 1.6e-11 with 1e-12).
     refactor_cost : float or None
         Cost of refreshing the preconditioner, in PCG iterations. The loop refreshes it
-        once the iterations beyond two per solve, summed since the last refresh, reach
-        this cost (a rent-or-buy rule that depends only on iteration counts, so a run is
-        deterministic), or right after a step that moved at least four times this many
-        junctions' conductance by more than 50 % (a switching front: drives that switch
-        many junctions at once need this). ``None`` (default): ``n_free`` times a
-        per-kind factor measured at 474 free nodes (``_REFRESH_FACTOR``).
+        once the iterations beyond a baseline per solve, summed since the last refresh,
+        reach this cost (a rent-or-buy rule that depends only on iteration counts, so a
+        run is deterministic), or right after a step that moved at least four times this
+        many junctions' conductance by more than 50 % (a switching front: drives that
+        switch many junctions at once need this). The baseline is 2; for ``amg``, whose
+        fresh hierarchy already needs ~10-20 iterations, it is the first solve's count
+        after the refresh, and the switching-front rule is off (its finest level follows
+        the conductances). ``None`` (default): ``n_free`` times a per-kind factor
+        measured at 474 free nodes (``_REFRESH_FACTOR``); for ``amg`` 40, since its
+        set-up and its cycle both grow linearly with the network.
     lowrank_max, lowrank_tol : int, float
         ``lowrank`` only: capacity of the Woodbury correction (junctions) and the
         relative conductance change that enters a junction into it.
@@ -852,7 +857,7 @@ def _run_steps(drive, substeps, s0, row0, par, w, st, opt, pc, rec):  # pragma: 
             rec.junction_state[row, :] = lam
         if opt.refreshable:
             if excess[1] < 0.0:
-                excess[1] = its
+                excess[1] = max(its, 1)
             if its > excess[1]:
                 excess[0] += its - excess[1]
             if excess[0] >= opt.refresh_cost or moved >= opt.burst:

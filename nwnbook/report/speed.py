@@ -40,8 +40,8 @@ def speed_against_size(lines: Sequence[dict], target: tuple[int, float] | None =
     Figure
         Two log-log axes: steps/s (left, with the dense reference and a line of
         cost proportional to the junction count through the first Jacobi line) and
-        iterations per step (right), one line per solver; the paper-size factor
-        (``chol32``) joins the Jacobi line as the default solver.
+        iterations per step (right), one line per solver (the default's ``chol32`` at
+        the paper size is a line of its own).
     """
     fig, axes = plt.subplots(1, 2, figsize=(9.5, 3.6), constrained_layout=True)
     nodes = sorted({r["nodes"] for r in lines})
