@@ -164,8 +164,9 @@ glue(
 # as {glue:text}`vcycle-range` of Jacobi's: two Gauss–Seidel sweeps, a residual and the
 # transfers on the finest level, plus the coarse levels, which are denser than the
 # network itself (each node touches ~44 junctions). The Ruge–Stüben hierarchy also
-# loses accuracy when junctions switch, which forces new set-ups. So it is {glue:text}`slower-range` times slower than Jacobi
-# at every size measured. That is why `auto` does not choose it.
+# loses accuracy when junctions switch, which forces new set-ups. So it is
+# {glue:text}`slower-range` times slower than Jacobi at every size measured. That is
+# why `auto` does not choose it.
 #
 # **The target.** The fastest solver at 100,000 nodes runs
 # {glue:text}`large-best` steps/s ({glue:text}`large-best-solver`), which is
@@ -185,8 +186,8 @@ glue(
 # the bisection on the drive amplitude affordable. So its large-size lines fall in the
 # first steps after the drive switches on, while many junctions switch every step,
 # which a preconditioner built a few steps earlier does not know (the multigrid is
-# rebuilt 5–12 times in the 23 steps of those lines). `studies/large_network_solvers.py` measures the
-# candidates past that transient instead:
+# rebuilt 5–12 times in the 23 steps of those lines). `studies/large_network_solvers.py`
+# measures the candidates past that transient instead:
 #
 # - the network is driven for 120 steps (20,000 nodes) or 100 steps (100,000 nodes);
 # - every candidate is built once, at the first recorded step, and kept;
