@@ -253,7 +253,7 @@ saving = [
     for n in (20_000, 100_000)
     for k in ("jacobi", "amg")
 ]
-glue("st-extrapolation", f"{min(saving):.0%}–{max(saving):.0%}", display=False)
+glue("st-extrapolation", f"{min(saving):.1%}–{max(saving):.1%}", display=False)
 header = ["nodes", "on", "junctions moved a step", "candidate", "set-up (s)"]
 header += ["ms per application", "iterations a step", "not converged in 1,000"]
 header += ["≈ ms a step (iterations × (application + mat-vec))"]
@@ -262,28 +262,33 @@ display(Markdown(markdown_table(header, study_rows)))
 # %% [markdown]
 # Past the transient, the package's multigrid (`amg`) holds about
 # {glue:text}`st-amg-20000` iterations a step at 20,000 nodes on a hierarchy 20 steps
-# old, and {glue:text}`st-amg-100000` at 100,000. But one of its iterations costs as
-# much as {glue:text}`st-ratio-20000` Jacobi iterations at 20,000 nodes and
-# {glue:text}`st-ratio-100000` at 100,000. So a step takes about
-# {glue:text}`st-amg-20000-ms` ms against Jacobi's {glue:text}`st-jacobi-20000-ms` at
-# 20,000 nodes, and {glue:text}`st-amg-100000-ms` against
-# {glue:text}`st-jacobi-100000-ms` at 100,000.
+# old, and {glue:text}`st-amg-100000` at 100,000. One of its iterations costs as much
+# as {glue:text}`st-ratio-20000` Jacobi iterations at 20,000 nodes and
+# {glue:text}`st-ratio-100000` at 100,000.
+#
+# The last column of the table estimates a step as iterations × (one application +
+# one mat-vec), leaving out the junction pass and the loop's own work. By that
+# estimate a multigrid step takes {glue:text}`st-amg-20000-ms` ms against Jacobi's
+# {glue:text}`st-jacobi-20000-ms` at 20,000 nodes, and {glue:text}`st-amg-100000-ms`
+# against {glue:text}`st-jacobi-100000-ms` at 100,000.
 #
 # - **pyamg's cycle with every level stale (`rs-stale`) and the exact sparse factor
-#   (`chol`)** hold at 20,000 nodes, where few junctions switch a step. At 100,000
-#   nodes the junctions that switch after the set-up leave them hundreds of iterations
-#   from convergence, or unconverged after 1,000. The factor also takes
-#   {glue:text}`st-chol-setup` s to build there and {glue:text}`st-chol-apply` ms a
-#   solve.
-# - **Smoothed aggregation (`sa`)** has the cheapest cycle. It about matches Jacobi at
-#   20,000 nodes ({glue:text}`st-sa-20000-ms` against
-#   {glue:text}`st-jacobi-20000-ms` ms a step, driven from Python). At 100,000 nodes
-#   it needs {glue:text}`st-sa-100000` iterations, for {glue:text}`st-sa-100000-ms`
-#   ms a step.
+#   (`chol`)** need more iterations as they age, even at 20,000 nodes where few
+#   junctions switch a step. At 100,000 nodes the junctions that switch after the
+#   set-up leave them hundreds of iterations from convergence, or unconverged after
+#   1,000. The factor also takes {glue:text}`st-chol-setup` s to build there and
+#   {glue:text}`st-chol-apply` ms a solve.
+# - **Smoothed aggregation (`sa`)** has the cheapest cycle: an estimated
+#   {glue:text}`st-sa-20000-ms` ms a step at 20,000 nodes, and
+#   {glue:text}`st-sa-100000-ms` at 100,000 with {glue:text}`st-sa-100000` iterations.
 # - **The extrapolated warm start** saves {glue:text}`st-extrapolation` of the
 #   iterations.
 #
-# None of them is kept as the default.
+# By these estimates a multigrid can pay at 20,000 nodes once the network has settled,
+# but not at 100,000. In the bench's end-to-end lines, during the transient, the
+# package's multigrid is slower than Jacobi at every size. The default therefore stays
+# Jacobi. Two things are open: an end-to-end comparison past the transient, and
+# smoothed aggregation inside the package's compiled cycle.
 #
 # The remaining lever is a looser solver tolerance (`SolverOptions.vtol`). The
 # Kirchhoff residuals of the bench are more than three orders of magnitude below the
