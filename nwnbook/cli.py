@@ -84,10 +84,22 @@ def _load_network(args):
     return read_network(args.network)
 
 
+def _series(args):
+    """The series named by ``--series`` (and ``--tau`` for Mackey–Glass)."""
+    from .errors import NwnbookError
+    from .task.series import SOURCES
+
+    if args.series in (None, "mackey-glass"):
+        return SOURCES["mackey-glass"](tau=18 if args.tau is None else args.tau)
+    if args.tau is not None:
+        raise NwnbookError(f"--tau is the Mackey-Glass delay; --series {args.series} has none")
+    return SOURCES[args.series]()
+
+
 def _case(args):
     from .task import Case
 
-    return Case(args.method, args.tau)
+    return Case(args.method, _series(args))
 
 
 def _profile(args):
@@ -211,7 +223,7 @@ def _cmd_predict(args) -> int:
     from .task import preset
     from .task.metrics import summary_keys
 
-    config = preset(args.method, args.tau, args.preset).with_seed(args.seed)
+    config = preset(args.method, _series(args), args.preset).with_seed(args.seed)
     changes = {k: getattr(args, k) for k in _OVERRIDES if getattr(args, k) is not None}
     if args.bias:
         changes["bias"] = True
@@ -298,6 +310,7 @@ def _cmd_reproduce(args) -> int:
         sources=tuple(args.params),
         progress=not args.quiet,
         ridge_search=args.ridge_search,
+        series=None if args.series is None and args.tau is None else _series(args),
     )
     layout = ResultsLayout(args.results, prof.name)
     print((layout.base / record["table"]).read_text())
@@ -376,10 +389,21 @@ def _case_args(p: argparse.ArgumentParser, required: bool = False) -> None:
         help="the paper's readouts (nonvn, vn) or a software baseline: esn, nvar "
         "(NG-RC, linear + quadratic), nvar3 (linear + cubic); default nonvn",
     )
+    _series_args(p)
+
+
+def _series_args(p: argparse.ArgumentParser, what: str = "the series to predict") -> None:
+    from .task.series import SOURCES
+
+    p.add_argument(
+        "--series",
+        choices=tuple(SOURCES),
+        help=f"{what}: the paper's Mackey-Glass map (default) or a flow sampled at its "
+        "default step (nwnbook.task.flows: lorenz63, rossler, hyper-rossler; coordinate x)",
+    )
     p.add_argument(
         "--tau",
         type=_positive_int,
-        default=18,
         help="Mackey-Glass delay, any integer >= 1 (the paper: 18, 21; default 18)",
     )
 
@@ -490,6 +514,7 @@ def build_parser() -> argparse.ArgumentParser:
         default=["best", "default"],
         help="hyperparameter sources to evaluate (default: best default)",
     )
+    _series_args(p, "instead of the paper's four cases, every method on this series")
     _protocol_args(p)
     p.set_defaults(func=_cmd_reproduce)
 

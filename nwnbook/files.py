@@ -1,5 +1,6 @@
-"""The package's files: the ``.npz`` suffix, writability checks before long work, and
-reading ``.npz`` files with damage reported by name.
+"""The package's files: the ``.npz`` suffix, extensions added to stems that may hold
+dots, writability checks before long work, and reading ``.npz`` files with damage
+reported by name.
 
 Examples
 --------
@@ -7,6 +8,8 @@ Examples
 PosixPath('run.npz')
 >>> npz_path("run.npz")
 PosixPath('run.npz')
+>>> with_extension("table-rossler-x-dt0.15", ".json")   # with_suffix would cut ".15"
+PosixPath('table-rossler-x-dt0.15.json')
 """
 
 from __future__ import annotations
@@ -22,7 +25,7 @@ import numpy as np
 
 from .errors import NwnbookError
 
-__all__ = ["check_writable", "npz_path", "open_npz", "writable_dir"]
+__all__ = ["check_writable", "npz_path", "open_npz", "with_extension", "writable_dir"]
 
 _DAMAGE = (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error)
 """What NumPy raises on a truncated, corrupt or incomplete ``.npz``."""
@@ -33,6 +36,12 @@ def npz_path(path: str | Path) -> Path:
     the name reported are the same)."""
     path = Path(path)
     return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
+
+
+def with_extension(stem: str | Path, extension: str) -> Path:
+    """``stem`` with ``extension`` appended (stems of series names hold dots, e.g. ``dt0.15``)."""
+    stem = Path(stem)
+    return stem.with_name(stem.name + extension)
 
 
 def check_writable(path: str | Path, what: str = "output") -> Path:

@@ -9,6 +9,7 @@ import pytest
 
 from nwnbook.cli import main
 from nwnbook.model.laplacian import kcl_residual
+from nwnbook.task.flows import Rossler
 
 
 def test_network_prints_json_statistics(capsys, tmp_path):
@@ -134,6 +135,28 @@ def test_predict_accepts_any_mackey_glass_delay(capsys):
     assert main([*args, "--horizon", "100", "--json", "--quiet"]) == 0
     rec = json.loads(capsys.readouterr().out)
     assert rec["config"]["series"]["tau"] == 17 and "accuracy_100" in rec["metrics"]
+
+
+def test_predict_runs_on_a_flow_with_the_same_record(capsys):
+    args = ["predict", "--series", "rossler", "--n-nodes", "40", "--t-train", "200"]
+    assert main([*args, "--washout", "20", "--horizon", "100", "--json", "--quiet"]) == 0
+    rec = json.loads(capsys.readouterr().out)
+    assert rec["config"]["series"] == {**Rossler().to_dict()}
+    assert "accuracy_100" in rec["metrics"] and "valid_lyapunov_times" in rec["metrics"]
+
+
+def test_tau_with_a_flow_is_refused_with_the_reason(capsys):
+    assert main(["predict", "--series", "lorenz63", "--tau", "17", "--quiet"]) == 2
+    assert "--tau is the Mackey-Glass delay; --series lorenz63 has none" in capsys.readouterr().err
+
+
+def test_reproduce_on_another_series_tabulates_every_method_on_it(tmp_path, capsys):
+    args = ["reproduce", "--series", "rossler", "--results", str(tmp_path), "--quiet"]
+    assert main([*args, "--params", "default", "--profile", "smoke", "--workers", "1"]) == 0
+    rows = json.loads((tmp_path / "smoke" / f"table-{Rossler().slug}.json").read_text())["rows"]
+    assert {r["method"] for r in rows} == {"vn", "nonvn", "esn", "nvar", "nvar3"}
+    assert all(r["series"] == Rossler().slug and r["tau"] is None for r in rows)
+    assert not (tmp_path / "smoke" / "table1.json").exists()
 
 
 @pytest.mark.parametrize("method", ["esn", "nvar", "nvar3"])

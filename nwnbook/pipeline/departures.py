@@ -30,6 +30,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import NwnbookError
+from ..files import with_extension
 from ..task import Case
 from .layout import ResultsLayout
 from .profiles import Profile
@@ -278,5 +279,5 @@ def write_effects(rows: list[dict], stem: str | Path, meta: dict | None = None) 
         )
     cmd = {k: info[k] for k in ("command", "date", "git_commit")}
     lines += ["", "Provenance: " + json.dumps(cmd)]
-    stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
-    return stem.with_suffix(".md")
+    with_extension(stem, ".md").write_text("\n".join(lines) + "\n")
+    return with_extension(stem, ".md")

@@ -8,6 +8,7 @@ path                                       content
 ``evaluation/runs/<group>/<run>.npz``      one run's trajectories and record
 ``table-<case>-<source>.{md,csv,json}``    one case's table (``nwnbook evaluate``)
 ``table1.{md,csv,json}``                   Table 1 of the four cases (``reproduce``)
+``table-<series>.{md,csv,json}``           every method on another series (``reproduce --series``)
 ``reproduce.json``                         cost and history of ``nwnbook reproduce``
 =========================================  ===========================================
 
@@ -91,6 +92,10 @@ class ResultsLayout:
     def table1(self) -> Path:
         """Stem of Table 1 (``.md``, ``.csv``, ``.json``)."""
         return self.base / "table1"
+
+    def series_table(self, series) -> Path:
+        """Stem of the table of every method on another series (``reproduce --series``)."""
+        return self.base / f"table-{series.slug}"
 
     @property
     def departures(self) -> Path:

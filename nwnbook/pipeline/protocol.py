@@ -33,6 +33,8 @@ from pathlib import Path
 
 from ..errors import NwnbookError
 from ..task import BASELINE_CASES, CASES, Case, ExperimentConfig
+from ..task.experiment import BASELINES
+from ..task.series import SeriesSource
 from .layout import ResultsLayout, evaluation_name
 from .profiles import Profile, get_profile
 from .provenance import cpu_clock, provenance
@@ -382,9 +384,10 @@ def reproduce(
     sources: tuple[str, ...] = ("best", "default"),
     progress: bool = True,
     ridge_search: str | None = None,
+    series: SeriesSource | int | None = None,
 ) -> dict:
     """Tune, evaluate and tabulate the paper's four cases, then the baselines, into
-    ``<results>/<profile>/``.
+    ``<results>/<profile>/``; or, with ``series``, every method on that series.
 
     Idempotent: finished studies and evaluations are reused. Writes ``table1.{md,csv,json}``
     and ``reproduce.json`` (per-step wall and CPU time with provenance, and the history
@@ -408,6 +411,10 @@ def reproduce(
     ridge_search : {"tpe", "grid"}, optional
         How the studies search the ridge (:data:`nwnbook.pipeline.tuning.RIDGE_SEARCHES`);
         default the profile's.
+    series : SeriesSource or int, optional
+        Another series (:mod:`nwnbook.task.series`; an integer is a Mackey–Glass delay):
+        VN, non-VN and the baselines on it, tabulated in ``table-<series slug>``
+        (``paper`` hyperparameters exist for the paper's cases only).
     """
     from .tuning import tune
 
@@ -421,9 +428,13 @@ def reproduce(
     wall0, cpu0 = time.perf_counter(), cpu_clock()
     steps: list[dict] = []
     evaluations: list[Evaluation] = []
+    if series is None:
+        cases = CASES + BASELINE_CASES
+    else:
+        cases = tuple(Case(m, series) for m in ("vn", "nonvn", *BASELINES))
     # An NVAR has no random part: on one fixed window all its realisations are one run.
-    baselines = [c for c in BASELINE_CASES if prof.window_draw == "seeded" or c.method == "esn"]
-    for case in CASES + tuple(baselines):
+    cases = tuple(c for c in cases if prof.window_draw == "seeded" or "nvar" not in c.method)
+    for case in cases:
         if "best" in sources:
             t0, c0 = time.perf_counter(), cpu_clock()
             summary = tune(
@@ -447,7 +458,7 @@ def reproduce(
                 }
             )
         t0, c0 = time.perf_counter(), cpu_clock()
-        own = [s for s in sources if s != "paper" or case in CASES]  # the paper has no baselines
+        own = [s for s in sources if s != "paper" or case in CASES]  # the paper's cases only
         plans = [
             evaluation_plan(case, prof, source, storage, results=results, ridge_search=ridge_search)
             for source in own
@@ -473,8 +484,9 @@ def reproduce(
         "workers": n,
         "sources": list(sources),
         "ridge_search": ridge_search or prof.ridge_search,
+        "series": None if series is None else cases[0].series.to_dict(),
     }
-    stem = layout.table1
+    stem = layout.table1 if series is None else layout.series_table(cases[0].series)
     if prof.n_windows > 1:  # never overwrites the one-window table
         stem = stem.with_name(f"{stem.name}-w{prof.n_windows}")
     table = write_tables(evaluations, stem, meta)

@@ -20,6 +20,7 @@ import math
 from pathlib import Path
 
 from ..errors import NwnbookError
+from ..files import with_extension
 from ..task.metrics import metric_key, summary_keys
 from ..task.paper import PAPER_LONG_HORIZON, PAPER_TABLE1
 from .provenance import provenance
@@ -148,11 +149,11 @@ def write_table(rows: list[dict], path: str | Path, provenance: dict | None = No
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     body = rows if provenance is None else {"rows": rows, "provenance": provenance}
-    path.with_suffix(".json").write_text(json.dumps(body, indent=2))
+    with_extension(path, ".json").write_text(json.dumps(body, indent=2))
     keys: list[str] = []
     for r in rows:
         keys += [k for k in r if k not in keys]
-    with path.with_suffix(".csv").open("w", newline="") as f:
+    with with_extension(path, ".csv").open("w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=keys)
         writer.writeheader()
         for r in rows:
@@ -185,5 +186,5 @@ def write_tables(evaluations: list[Evaluation], stem: str | Path, meta: dict | N
     )
     if meta:
         text += "\nRun: " + json.dumps(meta) + "\n"
-    stem.with_suffix(".md").write_text(text)
-    return stem.with_suffix(".md")
+    with_extension(stem, ".md").write_text(text)
+    return with_extension(stem, ".md")

@@ -10,8 +10,9 @@ A source is a small frozen dataclass with
 - ``to_dict()``: its parameters with ``kind``, read back by :func:`series_from_dict`.
 
 The paper's source is the discrete Mackey–Glass map (:class:`MackeyGlass`, paper Eq. 2)
-at any integer delay; an ODE sampled at a fixed step is another
-(:class:`~nwnbook.task.flows.Lorenz63`). A new source is registered in :data:`SOURCES`.
+at any integer delay; ODEs sampled at a fixed step are the others
+(:mod:`nwnbook.task.flows`: Lorenz, Rössler, hyperchaotic Rössler). A new source is
+registered in :data:`SOURCES`.
 
 Examples
 --------
@@ -29,7 +30,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from ..errors import NwnbookError, check_int
-from .flows import Lorenz63
+from .flows import FLOWS
 from .mackey_glass import MackeyGlass
 
 __all__ = ["SOURCES", "SeriesSource", "as_series", "series_from_dict"]
@@ -59,7 +60,7 @@ class SeriesSource(Protocol):
         """Parameters and ``kind`` as a JSON-ready dict."""
 
 
-SOURCES: dict[str, type] = {MackeyGlass.kind: MackeyGlass, Lorenz63.kind: Lorenz63}
+SOURCES: dict[str, type] = {MackeyGlass.kind: MackeyGlass, **{f.kind: f for f in FLOWS}}
 """Series sources by ``kind``."""
 
 
