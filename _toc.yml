@@ -24,6 +24,7 @@ parts:
       - file: notebooks/07_open_questions
       - file: notebooks/08_departures
       - file: notebooks/10_large_networks
+      - file: notebooks/11_other_systems
   - caption: Reproducibility
     chapters:
       - file: reproduction

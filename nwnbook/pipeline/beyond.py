@@ -6,19 +6,37 @@ book reads them back instead of simulating again.
 
 - :func:`network_size`: non-VN at several network sizes (the paper's wire density),
   with the 500-node defaults (not re-tuned per size);
-- :func:`readout_subsets`: non-VN from seeded random subsets of the free nodes.
+- :func:`readout_subsets`: non-VN from seeded random subsets of the free nodes;
+- :func:`other_systems`: VN, non-VN and the baselines on other chaotic series
+  (:func:`study_systems`), with their defaults, on the profile's evaluation
+  realisations (the evaluations ``reproduce --series`` makes for its ``default`` source).
 """
 
 from __future__ import annotations
 
 from ..task import Case
+from ..task.flows import HyperRossler, Lorenz63, Rossler
+from ..task.mackey_glass import MackeyGlass
+from ..task.series import SeriesSource
 from .layout import ResultsLayout
 from .profiles import Profile
+from .protocol import evaluation_plan, run_cached
 from .records import Evaluation
 from .runs import EVALUATION_SEEDS
 from .sweeps import sweep
 
-__all__ = ["NONVN_18", "network_size", "readout_subsets", "study_sizes"]
+__all__ = [
+    "NONVN_18",
+    "SYSTEM_METHODS",
+    "network_size",
+    "other_systems",
+    "readout_subsets",
+    "study_sizes",
+    "study_systems",
+]
+
+SYSTEM_METHODS = ("vn", "nonvn", "esn", "nvar")
+"""The methods of :func:`other_systems`."""
 
 NONVN_18 = Case("nonvn", 18)
 """The case the studies use by default (the paper's non-VN at tau = 18)."""
@@ -61,3 +79,39 @@ def _beyond(profile, layout, case, field, values, workers, progress) -> dict:
     return sweep(
         profile, layout, case, field, values, seeds, "beyond", workers=workers, progress=progress
     )
+
+
+def study_systems(profile: Profile) -> tuple[SeriesSource, ...]:
+    """The series of :func:`other_systems`: Mackey–Glass at tau = 17 (milder than the
+    paper's) and 30 (far more chaotic), and the three flows of :mod:`nwnbook.task.flows`
+    at their default steps (coordinate x); two of them in the smoke profile."""
+    if profile.base_name == "smoke":
+        return (MackeyGlass(tau=17), Rossler())
+    return (MackeyGlass(tau=17), MackeyGlass(tau=30), Lorenz63(), Rossler(), HyperRossler())
+
+
+def other_systems(
+    profile: Profile,
+    layout: ResultsLayout,
+    methods: tuple[str, ...] = SYSTEM_METHODS,
+    workers: int | None = None,
+    progress: bool = False,
+) -> dict[tuple[str, str], Evaluation]:
+    """Evaluations of every method's defaults on every series of :func:`study_systems`.
+
+    Returns
+    -------
+    dict
+        ``{(series slug, method): Evaluation}``, series in study order. An NVAR is left
+        out with the fixed window draw (all its realisations would be one run).
+    """
+    plans = [
+        evaluation_plan(Case(m, series), profile, "default", results=layout.root)
+        for series in study_systems(profile)
+        for m in methods
+        if profile.window_draw == "seeded" or "nvar" not in m
+    ]
+    evaluations = run_cached(plans, layout, workers=workers, progress=progress)
+    return {
+        (p.case.series.slug, p.case.method): ev for p, ev in zip(plans, evaluations, strict=True)
+    }

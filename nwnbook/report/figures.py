@@ -14,7 +14,8 @@ module lists its own):
 - :mod:`nwnbook.report.sizes`: the studies beyond the paper (chapter 7);
 - :mod:`nwnbook.report.departures`: the departures from the paper (chapter 8);
 - :mod:`nwnbook.report.baselines`: the software baselines (chapter 9);
-- :mod:`nwnbook.report.speed`: the simulator's cost against the network size (chapter 10).
+- :mod:`nwnbook.report.speed`: the simulator's cost against the network size (chapter 10);
+- :mod:`nwnbook.report.systems`: the methods on other chaotic systems (chapter 11).
 """
 
 from __future__ import annotations
@@ -38,12 +39,14 @@ from .prediction import (
 )
 from .sizes import accuracy_against_readout, accuracy_against_size
 from .speed import speed_against_size
+from .systems import accuracy_by_system
 from .tuning import hyperparameter_slices, optimisation_history
 
 __all__ = [
     "accuracy_against_readout",
     "accuracy_against_size",
     "accuracy_by_case",
+    "accuracy_by_system",
     "bounded_odds",
     "conductance_decay",
     "conductance_snapshots",
