@@ -22,7 +22,8 @@
 # more series:
 #
 # - **Mackey–Glass at τ = 17**, milder than the paper's delays.
-# - **Mackey–Glass at τ = 30**, far more chaotic.
+# - **Mackey–Glass at τ = 30**, whose attractor has more dimensions (though its
+#   largest exponent per step is smaller than at the paper's delays).
 # - **Three flows**, each integrated by a fixed-step Runge–Kutta scheme and sampled at
 #   a fixed step, with coordinate x predicted (`nwnbook.task.flows`):
 #   - Lorenz (1963);
@@ -53,9 +54,10 @@ glue_budget(PROFILE, tuned=False)
 # %% [markdown]
 # ```{note}
 # The numbers on this page come from {glue:text}`profile-budget`. Every method runs
-# with the hyperparameters it uses at τ = 18, not re-tuned per system: a first look,
-# not the systems' best. `nwnbook reproduce --series <name>` tunes every method on one
-# series with the profile's Optuna budget.
+# with the defaults of the nearest paper delay (τ = 21 for τ = 30, τ = 18 for τ = 17
+# and the flows), not re-tuned per system: a first look, not the systems' best.
+# `nwnbook reproduce --series <name>` tunes every method on one series with the
+# profile's Optuna budget.
 # ```
 
 # %% tags=["hide-input"]
@@ -90,7 +92,7 @@ display(Markdown(markdown_table([*header, "diverged"], table)))
 # %% [markdown]
 # ```{glue:figure} fig-systems
 # :name: fig-systems
-# Every method's τ = 18 defaults on other series: autonomous accuracy over the first 100
+# Every method's defaults on other series: autonomous accuracy over the first 100
 # closed-loop steps (left; diverged runs at 0) and valid prediction time in Lyapunov
 # times of the series (right), one dot per run; bars are means.
 # ```
@@ -98,13 +100,25 @@ display(Markdown(markdown_table([*header, "diverged"], table)))
 # %% tags=["remove-cell"]
 mean_vlt = {k: ev.summary["valid_lyapunov_times"].mean for k, ev in by_system.items()}
 slugs = list(dict.fromkeys(slug for slug, _ in by_system))
-best = {s: max((m for (t, m) in by_system if t == s), key=lambda m: mean_vlt[s, m]) for s in slugs}
-nanowire_best = sum(best[s] in ("vn", "nonvn") for s in slugs)
+# Every method at the largest mean valid time (ties happen: valid times are whole steps).
+best = {}
+for s in slugs:
+    top = max(mean_vlt[k] for k in mean_vlt if k[0] == s)
+    best[s] = [m for (t, m) in mean_vlt if t == s and mean_vlt[t, m] == top]
+nanowire_best = sum(len(best[s]) == 1 and best[s][0] in ("vn", "nonvn") for s in slugs)
 glue("systems-n", str(len(slugs)), display=False)
 glue("systems-nanowire-best", str(nanowire_best), display=False)
+
+
+def _winner(methods):
+    return (
+        LABEL[methods[0]] if len(methods) == 1 else "a tie of " + ", ".join(map(LABEL.get, methods))
+    )
+
+
 glue(
     "systems-best-list",
-    "; ".join(f"{by_system[s, best[s]].case.series.label}: {LABEL[best[s]]}" for s in slugs),
+    "; ".join(f"{by_system[s, best[s][0]].case.series.label}: {_winner(best[s])}" for s in slugs),
     display=False,
 )
 vn_vs_nonvn = [
@@ -119,10 +133,12 @@ glue("systems-vn-of", str(len(vn_vs_nonvn)), display=False)
 # ## What the runs say
 #
 # Ranked by mean valid time, the best method per series is
-# {glue:text}`systems-best-list`. A nanowire readout is the best on
+# {glue:text}`systems-best-list`. A nanowire readout is the best alone on
 # {glue:text}`systems-nanowire-best` of the {glue:text}`systems-n` series. VN tracks
 # longer than non-VN on {glue:text}`systems-vn-ahead` of {glue:text}`systems-vn-of`.
+# With the profile's few realisations these rankings are noisy; the dots in
+# {numref}`fig-systems` show the spread.
 #
-# These are the defaults of τ = 18, and the readouts' input scaling, period and ridge
-# penalty were chosen for that series. A verdict on the approach needs the tuned
+# These are the defaults of the paper's delays, and the readouts' input scaling,
+# period and ridge penalty were chosen for those series. A verdict on the approach needs the tuned
 # comparison (`nwnbook reproduce --series`), at the paper profile's budget.

@@ -157,6 +157,10 @@ def test_reproduce_on_another_series_tabulates_every_method_on_it(tmp_path, caps
     assert {r["method"] for r in rows} == {"vn", "nonvn", "esn", "nvar", "nvar3"}
     assert all(r["series"] == Rossler().slug and r["tau"] is None for r in rows)
     assert not (tmp_path / "smoke" / "table1.json").exists()
+    assert (tmp_path / "smoke" / f"reproduce-{Rossler().slug}.json").exists()
+    assert not (tmp_path / "smoke" / "reproduce.json").exists()  # the paper's log untouched
+    assert main([*args, "--params", "paper", "--profile", "smoke"]) == 2
+    assert "--params paper exists for the paper's four cases only" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("method", ["esn", "nvar", "nvar3"])

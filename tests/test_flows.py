@@ -24,6 +24,20 @@ def _advance(src, x, time, coordinate=0):
     return state
 
 
+def test_the_vector_fields_are_the_published_equations():
+    x, y, z, w = 1.3, -0.7, 2.1, 0.4
+    np.testing.assert_allclose(
+        Lorenz63().rhs(0, [x, y, z]), [10 * (y - x), x * (28 - z) - y, x * y - 8 / 3 * z]
+    )
+    np.testing.assert_allclose(
+        Rossler().rhs(0, [x, y, z]), [-y - z, x + 0.2 * y, 0.2 + z * (x - 5.7)]
+    )
+    np.testing.assert_allclose(
+        HyperRossler().rhs(0, [x, y, z, w]),
+        [-y - z, x + 0.25 * y + w, 3 + x * z, -0.5 * z + 0.05 * w],
+    )
+
+
 @pytest.mark.parametrize("cls", FLOWS)
 def test_a_few_samples_agree_with_a_high_order_adaptive_solver(cls):
     src = cls()
@@ -39,6 +53,18 @@ def test_samples_are_dt_apart_after_the_transient(cls):
     y = src.generate(50)
     longer = src.generate(80)
     np.testing.assert_array_equal(y, longer[:50])  # the same trajectory, deterministic
+    short = cls(transient=0.5)  # short enough to compare with an adaptive solver
+    times = 0.5 + src.dt * np.arange(3)
+    ref = solve_ivp(
+        src.rhs,
+        (0, times[-1]),
+        np.array(src.x0, float),
+        method="DOP853",
+        t_eval=times,
+        rtol=1e-12,
+        atol=1e-12,
+    )
+    np.testing.assert_allclose(short.generate(3), ref.y[0], rtol=0, atol=1e-6)
     later = cls(transient=src.transient + 10 * src.dt).generate(40)
     np.testing.assert_allclose(later, longer[10:50], rtol=0, atol=1e-9 * np.abs(y).max())
 
@@ -62,12 +88,13 @@ def test_the_largest_lyapunov_exponent_matches_the_tabulated_one(src, horizon):
     x = _advance(src, src.x0, src.transient)
     y = x + 1e-8 / np.sqrt(x.size)
     growth = 0.0
+    interval = round(1.0 / src.dt) * src.dt  # what _advance runs for "1 time unit"
     for _ in range(int(horizon)):
         x, y = _advance(src, x, 1.0), _advance(src, y, 1.0)
         d = np.linalg.norm(y - x)
         growth += np.log(d / 1e-8)
         y = x + (y - x) * 1e-8 / d
-    assert growth / horizon == pytest.approx(src.lyapunov_per_time, rel=0.1)
+    assert growth / (horizon * interval) == pytest.approx(src.lyapunov_per_time, rel=0.1)
 
 
 @pytest.mark.parametrize("cls", FLOWS)
@@ -82,5 +109,8 @@ def test_bad_parameters_name_the_field_and_its_range():
         Rossler(coordinate=3)
     with pytest.raises(NwnbookError, match=r"HyperRossler\.dt"):
         HyperRossler(dt=0.0)
+    with pytest.raises(NwnbookError, match=r"Lorenz63\.sigma"):
+        Lorenz63(sigma=-1.0)
     with pytest.raises(NwnbookError, match="diverged"):
         Rossler(c=-40.0, transient=200.0).generate(100)
+    assert Lorenz63(dt=1e-12, transient=0.0).generate(3).shape == (3,)  # one RK4 step a sample

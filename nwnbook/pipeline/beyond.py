@@ -82,9 +82,10 @@ def _beyond(profile, layout, case, field, values, workers, progress) -> dict:
 
 
 def study_systems(profile: Profile) -> tuple[SeriesSource, ...]:
-    """The series of :func:`other_systems`: Mackey–Glass at tau = 17 (milder than the
-    paper's) and 30 (far more chaotic), and the three flows of :mod:`nwnbook.task.flows`
-    at their default steps (coordinate x); two of them in the smoke profile."""
+    """The series of :func:`other_systems`: Mackey–Glass at tau = 17 and 30 (the latter
+    with a higher-dimensional attractor, though a smaller largest exponent per step), and
+    the three flows of :mod:`nwnbook.task.flows` at their default steps (coordinate x);
+    two of them in the smoke profile."""
     if profile.base_name == "smoke":
         return (MackeyGlass(tau=17), Rossler())
     return (MackeyGlass(tau=17), MackeyGlass(tau=30), Lorenz63(), Rossler(), HyperRossler())

@@ -32,8 +32,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import NwnbookError
+from ..files import with_extension
 from ..task import BASELINE_CASES, CASES, Case, ExperimentConfig
 from ..task.experiment import BASELINES
+from ..task.series import SOURCES as SOURCES_BY_KIND
 from ..task.series import SeriesSource
 from .layout import ResultsLayout, evaluation_name
 from .profiles import Profile, get_profile
@@ -95,9 +97,8 @@ def resolve_params(
     try:
         st = optuna.load_study(study_name=name, storage=make_storage(storage, layout))
     except KeyError:
-        tau = f" --tau {case.tau}" if case.tau is not None else ""
         raise NwnbookError(
-            f"no study {name!r} in {storage}: run `nwnbook tune --method {case.method}{tau} "
+            f"no study {name!r} in {storage}: run `nwnbook tune {_cli_case(case)} "
             f"--profile {prof.name}` first, or evaluate --params default"
         ) from None
     complete = st.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
@@ -368,10 +369,10 @@ def load_evaluation(
         evaluation_name(case, source, prof.n_windows)
     )
     if not path.exists():
-        tau = f" --tau {case.tau}" if case.tau is not None else ""
+        again = "reproduce" if case.tau is not None else f"reproduce {_cli_series(case)}"
         raise NwnbookError(
-            f"no evaluation at {path}: run `nwnbook evaluate --method {case.method}{tau} "
-            f"--profile {profile} --params {source}` (or `nwnbook reproduce`) first"
+            f"no evaluation at {path}: run `nwnbook evaluate {_cli_case(case)} "
+            f"--profile {profile} --params {source}` (or `nwnbook {again.strip()}`) first"
         )
     return Evaluation.load(path)
 
@@ -424,7 +425,10 @@ def reproduce(
         if s not in SOURCES:
             raise NwnbookError(f"sources must be among {', '.join(SOURCES)}; got {s!r}")
     n = workers or os.cpu_count() or 1
-    history = _history(layout.reproduce_log)  # a damaged log is refused before any work
+    log = layout.reproduce_log
+    if series is not None:  # its own log: the paper's compute record stays the paper's
+        log = with_extension(layout.base / f"reproduce-{Case('vn', series).series.slug}", ".json")
+    history = _history(log)  # a damaged log is refused before any work
     wall0, cpu0 = time.perf_counter(), cpu_clock()
     steps: list[dict] = []
     evaluations: list[Evaluation] = []
@@ -459,6 +463,11 @@ def reproduce(
             )
         t0, c0 = time.perf_counter(), cpu_clock()
         own = [s for s in sources if s != "paper" or case in CASES]  # the paper's cases only
+        if not own:
+            raise NwnbookError(
+                "--params paper exists for the paper's four cases only; "
+                f"{case.series.label} has best and default"
+            )
         plans = [
             evaluation_plan(case, prof, source, storage, results=results, ridge_search=ridge_search)
             for source in own
@@ -498,11 +507,25 @@ def reproduce(
             meta, wall_s=time.perf_counter() - wall0, cpu_s=cpu_clock() - cpu0
         ),
     }
-    log = layout.reproduce_log
     tmp = log.with_name(log.name + ".tmp")
     tmp.write_text(json.dumps({**record, "history": [*history, record]}, indent=2))
     tmp.replace(log)
     return record
+
+
+def _cli_series(case: Case) -> str:
+    """The command-line options that name ``case``'s series (empty for Mackey–Glass 18)."""
+    if case.tau is not None:
+        return f"--tau {case.tau}"
+    kind = case.series.kind
+    if case.series == SOURCES_BY_KIND[kind]():
+        return f"--series {kind}"
+    return f"--series {kind} (with non-default parameters: use the Python API)"
+
+
+def _cli_case(case: Case) -> str:
+    """``--method ... --tau|--series ...`` for ``case`` in a command hint."""
+    return f"--method {case.method} {_cli_series(case)}"
 
 
 def _history(log: Path) -> list[dict]:

@@ -67,9 +67,13 @@ class _Flow:
     Subclasses define ``kind``, ``system`` (its branch of :func:`_field`),
     ``parameters`` (the names of its parameter fields, in :func:`_field`'s order),
     ``title`` (for labels), ``names`` (the coordinates), ``x0`` (the initial state),
-    ``max_step`` (the largest Runge–Kutta step, time units) and ``lyapunov_per_time``,
-    and the fields ``dt``, ``coordinate`` and ``transient``.
+    ``max_step`` (the largest Runge–Kutta step, time units), ``lyapunov_per_time`` (at
+    the default parameters: with others the horizons in Lyapunov times are those of the
+    defaults) and optionally ``positive`` (parameters that must be > 0), and the fields
+    ``dt``, ``coordinate`` and ``transient``.
     """
+
+    positive = ()  # parameters that must be > 0 (a class attribute, not a field)
 
     def _check(self) -> None:
         name = type(self).__name__
@@ -77,7 +81,10 @@ class _Flow:
         check_int(f"{name}.coordinate", self.coordinate, 0, len(self.names) - 1)
         check_real(f"{name}.transient", self.transient, low=0)
         for p in self.parameters:
-            check_real(f"{name}.{p}", getattr(self, p))
+            if p in self.positive:
+                check_real(f"{name}.{p}", getattr(self, p), low=0, low_open=True)
+            else:
+                check_real(f"{name}.{p}", getattr(self, p))
 
     @property
     def slug(self) -> str:
@@ -92,7 +99,7 @@ class _Flow:
     def generate(self, n_steps: int) -> np.ndarray:
         """``n_steps`` samples of the chosen coordinate after the transient, shape (n_steps,)."""
         check_int("n_steps", n_steps, low=2)
-        n_sub = math.ceil(self.dt / self.max_step - 1e-9)
+        n_sub = max(1, math.ceil(self.dt / self.max_step - 1e-9))
         h = self.dt / n_sub
         out, _ = _integrate(
             self.system,
@@ -156,6 +163,7 @@ class Lorenz63(_Flow):
 
     system = 0
     parameters = ("sigma", "rho", "beta")
+    positive = ("sigma", "rho", "beta")
     max_step = 0.002
     kind = "lorenz63"
     title = "Lorenz"
