@@ -20,8 +20,8 @@ source                 system                                       exponent (1/
 
 Each is a frozen dataclass with ``kind``, its parameters, the initial state ``x0``,
 ``max_step`` and ``lyapunov_per_time``, registered in :data:`nwnbook.task.series.SOURCES`;
-the vector fields live in one compiled function (:func:`_field`) and the integration and
-sampling are shared (:class:`_Flow`).
+the vector fields live in one compiled function (``_field``) and the integration and
+sampling are shared (:class:`FlowSource`).
 
 References
 ----------
@@ -57,15 +57,15 @@ import numpy as np
 
 from ..errors import NwnbookError, check_int, check_real
 
-__all__ = ["FLOWS", "HyperRossler", "Lorenz63", "Rossler"]
+__all__ = ["FLOWS", "FlowSource", "HyperRossler", "Lorenz63", "Rossler"]
 
 
 @dataclass(frozen=True)
-class _Flow:
+class FlowSource:
     """What every flow source shares: sampling, the exponent per step, names, JSON.
 
-    Subclasses define ``kind``, ``system`` (its branch of :func:`_field`),
-    ``parameters`` (the names of its parameter fields, in :func:`_field`'s order),
+    Subclasses define ``kind``, ``system`` (its branch of ``_field``),
+    ``parameters`` (the names of its parameter fields, in ``_field``'s order),
     ``title`` (for labels), ``names`` (the coordinates), ``x0`` (the initial state),
     ``max_step`` (the largest Runge–Kutta step, time units), ``lyapunov_per_time`` (at
     the default parameters: with others the horizons in Lyapunov times are those of the
@@ -116,7 +116,7 @@ class _Flow:
         return out
 
     def rhs(self, _t: float, x: np.ndarray) -> np.ndarray:
-        """The vector field ``f(x)`` (:func:`_field`)."""
+        """The vector field ``f(x)`` (``_field``)."""
         out = np.empty(len(self.x0))
         _field(self.system, self._params(), np.asarray(x, dtype=float), out)
         return out
@@ -134,7 +134,7 @@ class _Flow:
 
 
 @dataclass(frozen=True)
-class Lorenz63(_Flow):
+class Lorenz63(FlowSource):
     """The Lorenz system sampled every ``dt`` time units, one coordinate predicted.
 
     .. math:: \\dot x = \\sigma (y - x), \\quad \\dot y = x (\\rho - z) - y,
@@ -177,7 +177,7 @@ class Lorenz63(_Flow):
 
 
 @dataclass(frozen=True)
-class Rossler(_Flow):
+class Rossler(FlowSource):
     """The Rössler system sampled every ``dt`` time units, one coordinate predicted.
 
     .. math:: \\dot x = -y - z, \\quad \\dot y = x + a y, \\quad \\dot z = b + z (x - c)
@@ -217,7 +217,7 @@ class Rossler(_Flow):
 
 
 @dataclass(frozen=True)
-class HyperRossler(_Flow):
+class HyperRossler(FlowSource):
     """Rössler's four-dimensional hyperchaotic system (two positive exponents).
 
     .. math:: \\dot x = -y - z, \\quad \\dot y = x + a y + w, \\quad \\dot z = b + x z,
