@@ -206,15 +206,40 @@ def prepare_amg(state, g, fa, fb):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True, inline="always")
+def _minus_row(ptr, col, val, x, i, s):  # pragma: no cover - compiled
+    """``s`` minus row ``i`` of the CSR off-diagonal part times ``x``."""
+    for q in range(ptr[i], ptr[i + 1]):
+        s -= val[q] * x[col[q]]
+    return s
+
+
+@numba.njit(cache=True, inline="always")
 def _sweep(ptr, col, val, diag, b, x, forward):  # pragma: no cover - compiled
     """One Gauss–Seidel sweep on ``(D + O) x = b`` (``O`` the CSR off-diagonal part)."""
     n = diag.size
     for t in range(n):
         i = t if forward else n - 1 - t
-        s = b[i]
-        for q in range(ptr[i], ptr[i + 1]):
-            s -= val[q] * x[col[q]]
-        x[i] = s / diag[i]
+        x[i] = _minus_row(ptr, col, val, x, i, b[i]) / diag[i]
+
+
+@numba.njit(cache=True, inline="always")
+def _operator(st, lv):  # pragma: no cover - compiled
+    """Level ``lv``'s off-diagonal CSR arrays (pointers, columns, values)."""
+    n = st.vec_off[lv + 1] - st.vec_off[lv]
+    ptr = st.op_ptr[st.ptr_off[lv] : st.ptr_off[lv] + n + 1]
+    return (
+        ptr,
+        st.op_col[st.nz_off[lv] : st.nz_off[lv + 1]],
+        st.op_val[st.nz_off[lv] : st.nz_off[lv + 1]],
+    )
+
+
+@numba.njit(cache=True, inline="always")
+def _interpolation(st, lv):  # pragma: no cover - compiled
+    """``P_lv``'s CSR arrays (pointers, columns, values)."""
+    lo, hi = st.p_nz_off[lv], st.p_nz_off[lv + 1]
+    ptr = st.p_ptr[st.p_ptr_off[lv] : st.p_ptr_off[lv + 1]]
+    return ptr, st.p_col[lo:hi], st.p_val[lo:hi]
 
 
 @numba.njit(cache=True)
@@ -229,20 +254,13 @@ def apply_amg(state, diag, r, z):  # pragma: no cover - compiled
         d_all[i] = diag[i]
     for lv in range(L - 1):
         lo, hi, hi2 = off[lv], off[lv + 1], off[lv + 2]
-        ptr = st.op_ptr[st.ptr_off[lv] : st.ptr_off[lv] + hi - lo + 1]
-        col = st.op_col[st.nz_off[lv] : st.nz_off[lv + 1]]
-        val = st.op_val[st.nz_off[lv] : st.nz_off[lv + 1]]
+        ptr, col, val = _operator(st, lv)
         d, b, x, res = d_all[lo:hi], b_all[lo:hi], x_all[lo:hi], res_all[lo:hi]
         x[:] = 0.0
         _sweep(ptr, col, val, d, b, x, True)
         for i in range(hi - lo):
-            s = b[i] - d[i] * x[i]
-            for q in range(ptr[i], ptr[i + 1]):
-                s -= val[q] * x[col[q]]
-            res[i] = s
-        pp = st.p_ptr[st.p_ptr_off[lv] : st.p_ptr_off[lv + 1]]
-        pc = st.p_col[st.p_nz_off[lv] : st.p_nz_off[lv + 1]]
-        pv = st.p_val[st.p_nz_off[lv] : st.p_nz_off[lv + 1]]
+            res[i] = _minus_row(ptr, col, val, x, i, b[i] - d[i] * x[i])
+        pp, pc, pv = _interpolation(st, lv)
         bc = b_all[hi:hi2]
         bc[:] = 0.0
         for i in range(hi - lo):
@@ -253,12 +271,8 @@ def apply_amg(state, diag, r, z):  # pragma: no cover - compiled
     factor_solve(st.coarse, st.blas_args, xc)
     for lv in range(L - 2, -1, -1):
         lo, hi, hi2 = off[lv], off[lv + 1], off[lv + 2]
-        ptr = st.op_ptr[st.ptr_off[lv] : st.ptr_off[lv] + hi - lo + 1]
-        col = st.op_col[st.nz_off[lv] : st.nz_off[lv + 1]]
-        val = st.op_val[st.nz_off[lv] : st.nz_off[lv + 1]]
-        pp = st.p_ptr[st.p_ptr_off[lv] : st.p_ptr_off[lv + 1]]
-        pc = st.p_col[st.p_nz_off[lv] : st.p_nz_off[lv + 1]]
-        pv = st.p_val[st.p_nz_off[lv] : st.p_nz_off[lv + 1]]
+        ptr, col, val = _operator(st, lv)
+        pp, pc, pv = _interpolation(st, lv)
         x, xn = x_all[lo:hi], x_all[hi:hi2]
         for i in range(hi - lo):
             s = 0.0

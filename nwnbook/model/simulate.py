@@ -102,7 +102,9 @@ _REFRESH_FACTOR = {
     "jacobi": 0.0,
 }
 # The multigrid's refresh (pyamg's setup) and its V-cycle both cost time linear in the
-# network, so its refresh cost in PCG iterations is one number for every size.
+# network, so its refresh cost in PCG iterations is one number for every size: set-up
+# 0.37 / 2.25 s against ~8.5 / 66 ms an iteration at 20,000 / 100,000 nodes (34-44
+# iterations; studies/results/2026-12-17-large-network-solvers-*.json).
 _AMG_REFRESH_ITERATIONS = 40.0
 
 
