@@ -43,11 +43,13 @@ lint: $(VENV)/.stamp-test
 	$(BIN)/ruff check nwnbook tests benchmarks studies notebooks tools
 
 # The results of the profile first (idempotent: reused when present, with progress bars
-# here rather than inside the chapters), then every chapter is executed into the book.
+# here rather than inside the chapters): the protocol, then the studies of the paper's
+# open questions; then every chapter is executed into the book.
 # The book's source root is book/ (its _config.yml and _toc.yml link to the top-level
 # ones); the site lands in _build/<profile>/_build/html.
 book: $(VENV)/.stamp-book
 	NWNBOOK_RESULTS=$(RESULTS) $(BIN)/nwnbook reproduce --profile $(PROFILE) --results $(RESULTS)
+	NWNBOOK_RESULTS=$(RESULTS) $(BIN)/nwnbook beyond --profile $(PROFILE) --results $(RESULTS)
 	NWNBOOK_PROFILE=$(PROFILE) NWNBOOK_RESULTS=$(RESULTS) $(BIN)/jupyter-book build book --path-output $(BOOK_OUT) -n -W --keep-going
 	$(BIN)/python tools/check_site.py $(BOOK_OUT)/_build/html
 	@echo "book: $(BOOK_OUT)/_build/html/index.html"

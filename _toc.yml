@@ -22,9 +22,9 @@ parts:
     chapters:
       - file: notebooks/09_baselines
       - file: notebooks/07_open_questions
+      - file: notebooks/11_other_systems
       - file: notebooks/08_departures
       - file: notebooks/10_large_networks
-      - file: notebooks/11_other_systems
   - caption: Reproducibility
     chapters:
       - file: reproduction

@@ -43,21 +43,29 @@ import numpy as np
 from IPython.display import Markdown, display
 from myst_nb import glue
 
-from nwnbook.pipeline.beyond import other_systems, study_systems
+from nwnbook.pipeline.beyond import other_systems, study_profile, study_systems, tuned_systems
+from nwnbook.pipeline.profiles import get_profile
+from nwnbook.pipeline.sweeps import paired_effect
 from nwnbook.report import figures
-from nwnbook.report.style import LABEL, chapter_setup, glue_budget, glue_figure
+from nwnbook.report.style import (
+    LABEL,
+    chapter_setup,
+    glue_budget,
+    glue_figure,
+    study_budget_text,
+)
 from nwnbook.report.tables import markdown_table
 
 PROFILE, LAYOUT = chapter_setup()
 glue_budget(PROFILE, tuned=False)
+glue("study-budget", study_budget_text(PROFILE), display=False)
 
 # %% [markdown]
 # ```{note}
-# The numbers on this page come from {glue:text}`profile-budget`. Every method runs
-# with the defaults of the nearest paper delay (τ = 21 for τ = 30, τ = 18 for τ = 17
-# and the flows), not re-tuned per system: a first look, not the systems' best.
-# `nwnbook reproduce --series <name>` tunes every method on one series with the
-# profile's Optuna budget.
+# The first comparison comes from {glue:text}`profile-budget`. Every method runs with
+# the defaults of the nearest paper delay (τ = 21 for τ = 30, τ = 18 for τ = 17 and
+# the flows), not re-tuned per system. The second comparison ({ref}`tuned-systems`)
+# tunes every method on each series with {glue:text}`study-budget`.
 # ```
 
 # %% tags=["hide-input"]
@@ -140,5 +148,116 @@ glue("systems-vn-of", str(len(vn_vs_nonvn)), display=False)
 # {numref}`fig-systems` show the spread.
 #
 # These are the defaults of the paper's delays, and the readouts' input scaling,
-# period and ridge penalty were chosen for those series. A verdict on the approach needs the tuned
-# comparison (`nwnbook reproduce --series`), at the paper profile's budget.
+# period and ridge penalty were chosen for those series. The next section tunes them.
+#
+# (tuned-systems)=
+# ## Tuned on each series
+#
+# Each method now gets an Optuna study of its own on each series, on tuning
+# realisations, and the best trial is evaluated on the same fresh realisations as
+# above. The budget is {glue:text}`study-budget`. VN's studies are the expensive part
+# (about 20 simulated sub-steps per input), so the quick profile tunes two series, the
+# paper profile all five. `nwnbook beyond --study systems` runs the same
+# computation, and `nwnbook reproduce --series <name>` runs a single series with
+# the protocol's own budget.
+
+# %%
+tuned = tuned_systems(PROFILE, LAYOUT.root)  # {(series slug, method): Tuned}
+
+# %% tags=["hide-input"]
+glue_figure(
+    "fig-systems-tuned",
+    figures.accuracy_by_system({k: t.evaluation for k, t in tuned.items()}),
+)
+table = []
+for (slug, method), t in tuned.items():
+    s = t.evaluation.summary
+    before = by_system.get((slug, method))
+    table.append(
+        [
+            t.evaluation.case.series.label,
+            LABEL[method],
+            t.study["finished_trials"],
+            s["accuracy_100"].pm(3),
+            "–" if before is None else before.summary["accuracy_100"].pm(3),
+            s["valid_lyapunov_times"].pm(2),
+            f"{s.diverged}/{s.n}",
+            f"{t.study['trial_wall_s_total'] / 60:.1f}",
+        ]
+    )
+header = ["series", "method", "trials", "accuracy T=100, tuned", "defaults"]
+header += ["valid time (Lyapunov times)", "diverged", "tuning (min, trials summed)"]
+display(Markdown(markdown_table(header, table)))
+
+# %% [markdown]
+# ```{glue:figure} fig-systems-tuned
+# :name: fig-systems-tuned
+# Every method tuned on each series: autonomous accuracy over T = 100 (left; diverged
+# runs at 0; grey lines are each series' floors) and valid prediction time in
+# Lyapunov times (right), one dot per fresh realisation; bars are means.
+# ```
+
+# %% tags=["remove-cell"]
+VLT = "valid_lyapunov_times"
+NANOWIRE = ("vn", "nonvn")
+tuned_vlt = {k: t.evaluation.summary[VLT].mean for k, t in tuned.items()}
+tuned_slugs = list(dict.fromkeys(slug for slug, _ in tuned))
+lines, verdicts = [], {"ahead": 0, "behind": 0, "not resolved": 0}
+for slug in tuned_slugs:
+    mine = {m: v for (s, m), v in tuned_vlt.items() if s == slug}
+    nano = max((m for m in mine if m in NANOWIRE), key=mine.get)
+    base = max((m for m in mine if m not in NANOWIRE), key=mine.get)
+    # baseline minus nanowire readout, run by run on the same realisations and windows
+    effect = paired_effect(tuned[slug, nano].evaluation, tuned[slug, base].evaluation, VLT)
+    if effect.mean > 2 * effect.se:
+        verdicts["ahead"] += 1
+    elif effect.mean < -2 * effect.se:
+        verdicts["behind"] += 1
+    else:
+        verdicts["not resolved"] += 1
+    label = tuned[slug, nano].evaluation.case.series.label
+    lines.append(
+        f"{label}: the best nanowire readout, {LABEL[nano]}, {mine[nano]:.2f} Lyapunov times, "
+        f"the best baseline, {LABEL[base]}, {mine[base]:.2f} "
+        f"(paired difference {effect.mean:+.2f} ± {effect.se:.2f})"
+    )
+glue("tuned-list", "; ".join(lines), display=False)
+glue(
+    "tuned-baseline-verdicts",
+    f"ahead by more than twice the standard error on {verdicts['ahead']}, behind on "
+    f"{verdicts['behind']} and not resolved on {verdicts['not resolved']}",
+    display=False,
+)
+glue("tuned-n", str(len(tuned_slugs)), display=False)
+diverged = sum(t.evaluation.summary.diverged for t in tuned.values())
+runs = sum(t.evaluation.summary.n for t in tuned.values())
+glue("tuned-diverged", f"{diverged} of {runs}", display=False)
+changes = {}  # tuned minus defaults, per method, averaged over the tuned series
+for (slug, method), t in tuned.items():
+    if (slug, method) in by_system:
+        effect = paired_effect(by_system[slug, method], t.evaluation, VLT)
+        changes.setdefault(method, []).append(effect.mean)
+glue(
+    "tuning-change",
+    ", ".join(f"{LABEL[m]} {np.mean(v):+.2f}" for m, v in changes.items()),
+    display=False,
+)
+paper_study = study_profile(get_profile("paper"))
+glue("paper-study-trials", paper_study.trials, display=False)
+glue("paper-study-seeds", paper_study.n_eval_seeds, display=False)
+
+# %% [markdown]
+# ### Verdict
+#
+# After tuning, in valid time: {glue:text}`tuned-list`. {glue:text}`tuned-diverged`
+# tuned runs diverged. Tuning changed the mean valid time, against the defaults on
+# the same runs' realisations and windows, by {glue:text}`tuning-change` Lyapunov
+# times (averaged over the tuned series).
+#
+# So how does the approach fare on other chaotic benchmarks? Against the best nanowire
+# readout of each of the {glue:text}`tuned-n` tuned series, the best software baseline
+# is {glue:text}`tuned-baseline-verdicts`. These runs answer only for their budget: few
+# trials, few realisations, the training length held at its default, and the best of
+# each family picked on the runs that compare them. The paper profile tunes all five
+# series with {glue:text}`paper-study-trials` trials per study and
+# {glue:text}`paper-study-seeds` realisations.

@@ -1,4 +1,5 @@
-"""Command line: ``nwnbook network | simulate | predict | tune | evaluate | reproduce | bench``.
+"""Command line: ``nwnbook network | simulate | predict | tune | evaluate | reproduce |
+departures | beyond | bench``.
 
 This module only parses arguments, calls the package and prints. Bad input
 (:class:`nwnbook.errors.NwnbookError`) becomes one line on stderr and exit code 2; any
@@ -335,6 +336,21 @@ def _cmd_departures(args) -> int:
     return 0
 
 
+def _cmd_beyond(args) -> int:
+    from .pipeline.beyond import STUDIES, run_study
+    from .report.tables import markdown_table
+
+    prof = _profile(args)
+    for name in args.study or STUDIES:
+        _, path = run_study(name, prof, args.results, args.workers, progress=not args.quiet)
+        rows = json.loads(path.read_text())["rows"]
+        keys = [*STUDIES[name], "runs", "diverged", "accuracy_mean", "valid_steps_mean"]
+        keys += [k for k in ("trials", "tuning_s") if k in rows[0]]
+        cells = [[f"{r[k]:.3f}" if isinstance(r[k], float) else r[k] for k in keys] for r in rows]
+        print(f"## {name} ({path})\n\n{markdown_table(keys, cells)}\n")
+    return 0
+
+
 def _budget_args(p: argparse.ArgumentParser, workers_default: int | None = None) -> None:
     """Profile, results root, workers, progress and the literal protocol (every command
     that runs the protocol's realisations)."""
@@ -411,6 +427,7 @@ def _series_args(p: argparse.ArgumentParser, what: str = "the series to predict"
 def build_parser() -> argparse.ArgumentParser:
     """The ``nwnbook`` argument parser."""
     from .model.preconditioners import KINDS
+    from .pipeline.beyond import STUDIES
 
     parser = argparse.ArgumentParser(prog="nwnbook", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -529,6 +546,19 @@ def build_parser() -> argparse.ArgumentParser:
     )
     _budget_args(p)
     p.set_defaults(func=_cmd_departures)
+
+    p = sub.add_parser(
+        "beyond",
+        help="the paper's open questions: tuned network sizes, readout selection, other systems",
+    )
+    p.add_argument(
+        "--study",
+        nargs="+",
+        choices=list(STUDIES),
+        help="studies to run (default: all of nwnbook.pipeline.beyond.STUDIES)",
+    )
+    _budget_args(p)
+    p.set_defaults(func=_cmd_beyond)
 
     p = sub.add_parser("bench", help="simulator speed against the dense MNA reference")
     p.add_argument(

@@ -18,6 +18,7 @@ from matplotlib.figure import Figure
 
 from nwnbook import JunctionParams, Record, Simulator, choose_electrodes, paper_network
 from nwnbook.errors import NwnbookError
+from nwnbook.pipeline.beyond import Tuned
 from nwnbook.pipeline.layout import ResultsLayout
 from nwnbook.pipeline.profiles import get_profile
 from nwnbook.pipeline.protocol import load_evaluation, reproduce
@@ -189,19 +190,28 @@ def test_hyperparameter_slices_draw_a_row_a_study_and_a_column_a_dimension(compl
 
 
 # -------------------------------------------------------------------------- sizes
-def test_accuracy_against_size_ticks_exactly_the_sizes(reproduction):
+def test_accuracy_against_size_ticks_exactly_the_sizes_and_draws_references(reproduction):
     ev = reproduction[1]
-    by_size = {30: ev[(Case("nonvn", 18), "best")], 60: ev[(Case("nonvn", 18), "default")]}
-    fig = figures.accuracy_against_size(by_size)
-    assert len(fig.axes) == 2
+    study = {"trial_wall_s_total": 12.0}
+    by_size = {
+        30: Tuned(ev[(Case("nonvn", 18), "best")], study),
+        60: Tuned(ev[(Case("nonvn", 18), "default")], study),
+    }
+    fig = figures.accuracy_against_size(by_size, {"vn": ev[(Case("vn", 18), "best")]})
+    assert len(fig.axes) == 3
     assert all(list(ax.get_xticks()) == [30, 60] for ax in fig.axes)
+    labels = fig.axes[0].get_legend_handles_labels()[1]
+    assert any(label.startswith("VN") for label in labels)
+    assert "floor: the training mean" in labels
 
 
 def test_accuracy_against_readout_draws_all_free_nodes_at_their_count(reproduction):
     ev = reproduction[1]
     full = ev[(Case("nonvn", 18), "best")]
-    fig = figures.accuracy_against_readout({5: ev[(Case("nonvn", 18), "default")], None: full})
+    by_key = {("random", 5): ev[(Case("nonvn", 18), "default")], ("random", None): full}
+    fig = figures.accuracy_against_readout(by_key)
     assert list(fig.axes[0].get_xticks()) == [5, full.records[0].config.n_free]
+    assert "all free nodes" in fig.axes[0].get_legend_handles_labels()[1]
 
 
 # -------------------------------------------------------------------------- tables

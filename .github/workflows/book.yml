@@ -7,8 +7,11 @@
 # bounded objective's 500-step tuning runs add ~10 %), the tests ~6 min, the chapters
 # 3.5 min from those results (chapter 7's network-size and readout runs included), and
 # chapter 8's factor studies at the paper budget ~30 min (8 realisations x 2 windows per
-# level, 12 levels): ~110 min, given ~twice that. Hosted runners with more cores take
-# less.
+# level, 12 levels): ~110 min. `nwnbook beyond --profile paper` (the open questions:
+# non-VN tuned at 250-5,000 nodes, readout selection, every method tuned on five
+# series; 12 trials per study, 10 realisations) adds an estimated ~3 h, scaled from the
+# quick profile's 22 min (2026-12-17): ~5 h in all, so the timeout is GitHub's
+# maximum. Hosted runners with more cores take less.
 name: book
 
 on:
@@ -28,7 +31,7 @@ concurrency:
 jobs:
   build:
     runs-on: ubuntu-latest
-    timeout-minutes: 240
+    timeout-minutes: 360
     steps:
       - uses: actions/checkout@v4
       - uses: actions/setup-python@v5

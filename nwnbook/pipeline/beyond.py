@@ -1,84 +1,196 @@
 """Studies beyond the paper, through the same results cache as the protocol.
 
-Each study is a set of evaluations (:func:`nwnbook.pipeline.protocol.run_cached`) on the
-profile's evaluation realisations, named ``beyond-<study>-<value>``; a rebuild of the
-book reads them back instead of simulating again.
+The paper's open questions (network size, readout selection for non-VN, other chaotic
+benchmarks), each a set of evaluations on the profile's fresh evaluation realisations
+(:func:`nwnbook.pipeline.protocol.run_cached`); a rebuild of the book reads them back.
 
-- :func:`network_size`: non-VN at several network sizes (the paper's wire density),
-  with the 500-node defaults (not re-tuned per size);
-- :func:`readout_subsets`: non-VN from seeded random subsets of the free nodes;
+- :func:`tuned_sizes`: non-VN at each network size of :func:`study_sizes` (the paper's
+  wire density, 25 inputs), each size tuned on its own;
+- :func:`readout_selection`: non-VN from ``k`` free nodes chosen by each criterion of
+  :data:`nwnbook.task.selection.SELECTIONS`, against all free nodes;
 - :func:`other_systems`: VN, non-VN and the baselines on other chaotic series
-  (:func:`study_systems`), with their defaults, on the profile's evaluation
-  realisations (the evaluations ``reproduce --series`` makes for its ``default`` source).
+  (:func:`study_systems`) with their defaults (the evaluations ``reproduce --series``
+  makes for its ``default`` source), and :func:`tuned_systems`, the same tuned on
+  :func:`tuned_study_systems`.
+
+The tuned studies share one budget, :func:`study_profile`: the profile's tuning and
+evaluation realisations, :data:`STUDY_TRIALS` finished trials per study, the ``lean``
+search space (the ``wide`` ranges at the default training length; ``smoke`` in the smoke
+profile), and the ridge ``lambda`` searched exactly inside each trial except for VN
+(:func:`study_ridge_search`). Its studies and evaluations live under
+``<results>/<profile>-study`` (``-study-n<nodes>`` for a network size).
 """
 
 from __future__ import annotations
 
-from ..task import Case
+import json
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import NwnbookError
+from ..task import Case, metric_key
 from ..task.flows import HyperRossler, Lorenz63, Rossler
 from ..task.mackey_glass import MackeyGlass
+from ..task.selection import SELECTIONS
 from ..task.series import SeriesSource
 from .layout import ResultsLayout
 from .profiles import Profile
 from .protocol import evaluation_plan, run_cached
+from .provenance import provenance
 from .records import Evaluation
 from .runs import EVALUATION_SEEDS
-from .sweeps import sweep
+from .sweeps import sweep_plans
+from .tables import write_table
 
 __all__ = [
     "NONVN_18",
+    "STUDIES",
+    "STUDY_TRIALS",
     "SYSTEM_METHODS",
-    "network_size",
+    "Tuned",
     "other_systems",
-    "readout_subsets",
+    "readout_selection",
+    "run_study",
+    "study_profile",
+    "study_ridge_search",
+    "study_rows",
     "study_sizes",
     "study_systems",
+    "tuned_sizes",
+    "tuned_study_systems",
+    "tuned_systems",
 ]
 
 SYSTEM_METHODS = ("vn", "nonvn", "esn", "nvar")
-"""The methods of :func:`other_systems`."""
+"""The methods of :func:`other_systems` and :func:`tuned_systems`."""
 
 NONVN_18 = Case("nonvn", 18)
-"""The case the studies use by default (the paper's non-VN at tau = 18)."""
+"""The case the size and readout studies use (the paper's non-VN at tau = 18)."""
+
+STUDY_TRIALS = {"smoke": 3, "quick": 4, "paper": 12}
+"""Finished trials per study of :func:`study_profile`, by built-in profile."""
 
 
 def study_sizes(profile: Profile) -> dict[str, tuple]:
     """The network sizes and readout-subset sizes (None: all free nodes) of a profile."""
     if profile.base_name == "smoke":
         return {"nodes": (30, 40, 60), "readout": (5, 10, None)}
-    return {"nodes": (250, 500, 1000), "readout": (25, 50, 100, 200, None)}
+    nodes = (250, 500, 1000, 2000) + ((5000,) if profile.base_name == "paper" else ())
+    return {"nodes": nodes, "readout": (25, 50, 100, 200, None)}
 
 
-def network_size(
-    profile: Profile,
-    layout: ResultsLayout,
-    case: Case = NONVN_18,
-    workers: int | None = None,
-    progress: bool = False,
-) -> dict[int, Evaluation]:
-    """Evaluations of ``case`` (defaults) at each network size of :func:`study_sizes`."""
-    return _beyond(
-        profile, layout, case, "n_nodes", study_sizes(profile)["nodes"], workers, progress
+def study_profile(profile: Profile, n_nodes: int | None = None) -> Profile:
+    """The budget of the tuned studies (module docstring), at ``n_nodes`` if given.
+
+    Examples
+    --------
+    >>> from nwnbook.pipeline.profiles import get_profile
+    >>> p = study_profile(get_profile("quick"), 2000)
+    >>> p.name, p.trials, p.space, p.n_nodes, p.n_eval_seeds
+    ('quick-study-n2000', 4, 'lean', 2000, 3)
+    """
+    space = "smoke" if profile.base_name == "smoke" else "lean"
+    name = f"{profile.name}-study" + ("" if n_nodes is None else f"-n{n_nodes}")
+    return replace(
+        profile,
+        name=name,
+        trials=STUDY_TRIALS.get(profile.base_name, profile.trials),
+        space=space,
+        n_nodes=n_nodes or profile.n_nodes,
     )
 
 
-def readout_subsets(
+def study_ridge_search(method: str) -> str:
+    """``tpe`` for VN (each ``lambda`` of a grid would cost a closed loop of
+    ``n_virtual`` sub-steps per input), ``grid`` for every other method."""
+    return "tpe" if method == "vn" else "grid"
+
+
+@dataclass(frozen=True)
+class Tuned:
+    """A tuned evaluation: the ``evaluation`` of the study's best trial and the study's
+    summary (:func:`nwnbook.pipeline.tuning.tune`: trials, best value and parameters,
+    ``trial_wall_s_total``)."""
+
+    evaluation: Evaluation
+    study: dict
+
+
+def _tuned(cases: dict, results, workers, progress) -> dict:
+    """Tune every ``{key: (case, study profile)}``, then evaluate every best trial, the
+    evaluations of one study profile in one pool of workers."""
+    from .tuning import tune
+
+    studies, plans, groups = {}, {}, {}
+    for key, (case, prof) in cases.items():
+        search = study_ridge_search(case.method)
+        studies[key] = tune(
+            case,
+            profile=prof,
+            workers=workers or os.cpu_count() or 1,
+            results=results,
+            progress=progress,
+            ridge_search=search,
+        )
+        plans[key] = evaluation_plan(case, prof, "best", results=results, ridge_search=search)
+        groups.setdefault(prof.name, []).append(key)
+    out = {}
+    for name, keys in groups.items():  # one layout per study profile
+        layout = ResultsLayout(results, name)
+        evaluations = run_cached([plans[k] for k in keys], layout, workers, progress)
+        out.update(zip(keys, evaluations, strict=True))
+    return {key: Tuned(out[key], studies[key]) for key in cases}
+
+
+def tuned_sizes(
+    profile: Profile,
+    results: str | Path,
+    case: Case = NONVN_18,
+    workers: int | None = None,
+    progress: bool = False,
+) -> dict[int, Tuned]:
+    """``case`` tuned and evaluated on its own at each network size of
+    :func:`study_sizes` (:func:`study_profile` at that size); ``{nodes: Tuned}``."""
+    sizes = study_sizes(profile)["nodes"]
+    cases = {n: (case, study_profile(profile, n)) for n in sizes}
+    return _tuned(cases, results, workers, progress)
+
+
+def readout_selection(
     profile: Profile,
     layout: ResultsLayout,
     case: Case = NONVN_18,
     workers: int | None = None,
     progress: bool = False,
-) -> dict[int | None, Evaluation]:
-    """Evaluations of ``case`` (defaults) with each readout-subset size of :func:`study_sizes`."""
-    sizes = study_sizes(profile)["readout"]
-    return _beyond(profile, layout, case, "nonvn_nodes", sizes, workers, progress)
+) -> dict[tuple[str, int | None], Evaluation]:
+    """``case`` (defaults) read from ``k`` free nodes chosen by every criterion of
+    :data:`~nwnbook.task.selection.SELECTIONS`, for each subset size ``k`` of
+    :func:`study_sizes`, all in one pool of workers.
 
-
-def _beyond(profile, layout, case, field, values, workers, progress) -> dict:
+    Returns
+    -------
+    dict
+        ``{(criterion, k): Evaluation}``; ``("random", None)`` is every free node (the
+        paper's non-VN). The random subsets keep their names of the earlier study
+        (``beyond-<case>-nonvn_nodes-<k>``), the others are ``beyond-<criterion>-...``.
+    """
     seeds = EVALUATION_SEEDS[: profile.n_eval_seeds]
-    return sweep(
-        profile, layout, case, field, values, seeds, "beyond", workers=workers, progress=progress
-    )
+    sizes = study_sizes(profile)["readout"]
+    plans = {}
+    for criterion in SELECTIONS:
+        random = criterion == "random"
+        values = sizes if random else [k for k in sizes if k is not None]
+        prefix = "beyond" if random else f"beyond-{criterion}"
+        # (a subset size in ``base`` too: the criterion needs one in every configuration)
+        base = None if random else {"nonvn_select": criterion, "nonvn_nodes": values[0]}
+        chosen = sweep_plans(profile, case, "nonvn_nodes", values, seeds, prefix, base=base)
+        plans.update({(criterion, k): plan for k, plan in chosen.items()})
+    evaluations = run_cached(list(plans.values()), layout, workers=workers, progress=progress)
+    return dict(zip(plans, evaluations, strict=True))
 
 
 def study_systems(profile: Profile) -> tuple[SeriesSource, ...]:
@@ -116,3 +228,110 @@ def other_systems(
     return {
         (p.case.series.slug, p.case.method): ev for p, ev in zip(plans, evaluations, strict=True)
     }
+
+
+def tuned_study_systems(profile: Profile) -> tuple[SeriesSource, ...]:
+    """The series of :func:`tuned_systems`: every series of :func:`study_systems` in the
+    paper profile; Mackey–Glass at tau = 30 and the Lorenz flow in the quick profile
+    (tuning VN on a series costs about 5 minutes there); the smoke profile's two."""
+    if profile.base_name in ("smoke", "paper"):
+        return study_systems(profile)
+    return (MackeyGlass(tau=30), Lorenz63())
+
+
+def tuned_systems(
+    profile: Profile,
+    results: str | Path,
+    methods: tuple[str, ...] = SYSTEM_METHODS,
+    workers: int | None = None,
+    progress: bool = False,
+) -> dict[tuple[str, str], Tuned]:
+    """Every method tuned (:func:`study_profile`) and evaluated on every series of
+    :func:`tuned_study_systems`; ``{(series slug, method): Tuned}``, series in order (an
+    NVAR is left out with the fixed window draw, as in :func:`other_systems`)."""
+    prof = study_profile(profile)
+    cases = {
+        (series.slug, m): (Case(m, series), prof)
+        for series in tuned_study_systems(profile)
+        for m in methods
+        if profile.window_draw == "seeded" or "nvar" not in m
+    }
+    return _tuned(cases, results, workers, progress)
+
+
+STUDIES = {
+    "sizes": ("nodes",),
+    "readout": ("criterion", "readout_nodes"),
+    "systems": ("series", "method"),
+}
+"""The studies of :func:`run_study` (``nwnbook beyond``) and the key fields of their rows."""
+
+
+def run_study(
+    name: str,
+    profile: Profile,
+    results: str | Path,
+    workers: int | None = None,
+    progress: bool = False,
+) -> tuple[dict, Path]:
+    """Run (or read back) study ``name`` of :data:`STUDIES` and write its rows
+    (:func:`study_rows`) as ``<results>/<profile>/beyond-<name>.{csv,json}`` with
+    provenance; the study's results and the path of the JSON file."""
+    if name not in STUDIES:
+        raise NwnbookError(f"study must be one of {', '.join(STUDIES)}; got {name!r}")
+    layout = ResultsLayout(results, profile.name)
+    if name == "sizes":
+        found = tuned_sizes(profile, results, workers=workers, progress=progress)
+    elif name == "readout":
+        found = readout_selection(profile, layout, workers=workers, progress=progress)
+    else:
+        found = tuned_systems(profile, results, workers=workers, progress=progress)
+    rows = study_rows(found, STUDIES[name])
+    meta = {"study": name, "profile": profile.name, "budget": _budget(profile, name)}
+    stem = layout.base / f"beyond-{name}"
+    write_table(rows, stem, provenance=provenance(meta))
+    return found, stem.with_name(stem.name + ".json")
+
+
+def _budget(profile: Profile, name: str) -> dict:
+    """What a study's numbers rest on (tuned studies: :func:`study_profile`)."""
+    windows = 1 if name == "readout" else profile.n_windows  # a sweep: one window each
+    out = {"evaluation_realisations": profile.n_eval_seeds, "windows": windows}
+    if name != "readout":
+        p = study_profile(profile)
+        out.update(trials=p.trials, tuning_realisations=p.n_tuning_seeds, space=p.space)
+    return out
+
+
+def study_rows(results: Mapping, keys: tuple[str, ...]) -> list[dict]:
+    """One flat row per result of a study: its key fields (``keys``), the evaluation's
+    runs, divergences, features, accuracy at the score window, NRMSE at the long
+    window, valid steps and Lyapunov times (mean and s.d.), wall time per run (s) and
+    hyperparameters (JSON); for a :class:`Tuned` result also the study's finished
+    trials, best tuning accuracy and ``tuning_s``, the wall time of its trials summed
+    (s; each trial runs on one core)."""
+    out = []
+    for key, value in results.items():
+        tuned = isinstance(value, Tuned)
+        ev = value.evaluation if tuned else value
+        cfg, summary = ev.records[0].config, ev.summary
+        row = dict(zip(keys, key if isinstance(key, tuple) else (key,), strict=True))
+        row.update(runs=summary.n, diverged=summary.diverged, features=cfg.n_features)
+        metrics = {
+            "accuracy": metric_key("accuracy", cfg.score_window),
+            "nrmse": metric_key("nrmse", cfg.long_window),
+            "valid_steps": "valid_steps",
+            "valid_lyapunov_times": "valid_lyapunov_times",
+        }
+        for label, metric in metrics.items():
+            row[f"{label}_mean"], row[f"{label}_sd"] = summary[metric].mean, summary[metric].sd
+        row["wall_s_per_run"] = float(np.mean([r.wall_s for r in ev.records]))
+        row["params"] = json.dumps(ev.params, sort_keys=True)
+        if tuned:
+            row.update(
+                trials=value.study["finished_trials"],
+                best_tuning_accuracy=value.study["best_value"],
+                tuning_s=value.study["trial_wall_s_total"],
+            )
+        out.append(row)
+    return out

@@ -85,6 +85,17 @@ class Stat:
             n=int(v.size),
         )
 
+    @property
+    def se(self) -> float:
+        """Standard error of the mean, ``sd / sqrt(n)``.
+
+        Examples
+        --------
+        >>> round(Stat.of([0.9, 0.8, 0.85, 0.75]).se, 4)
+        0.0323
+        """
+        return self.sd / float(np.sqrt(self.n))
+
     def pm(self, digits: int = 3) -> str:
         """``mean ± sd`` with ``digits`` decimals."""
         return f"{self.mean:.{digits}f} ± {self.sd:.{digits}f}"

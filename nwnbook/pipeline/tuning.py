@@ -22,6 +22,9 @@ Search spaces are data (:data:`SPACES`):
     Widened where the paper's own values or this model's exploration lie outside:
     alpha up to 4 (the paper's VN alpha is 3.094), lambda down to 1e-9, VN t_train up
     to 5,000, non-VN t_train from 2,000.
+``lean``
+    ``wide`` without the training length (held at the defaults): for the studies that
+    tune many cases or large networks (:mod:`nwnbook.pipeline.beyond`).
 ``smoke``
     Tiny ranges for tests.
 
@@ -173,7 +176,11 @@ SPACES: dict[str, dict[str, tuple[Dimension, ...]]] = {
     },
 }
 """Search spaces by name and method (``paper``: the paper's ranges, nanowire methods only;
-``wide``: wider ranges and the baselines; ``smoke``: tests)."""
+``wide``: wider ranges and the baselines; ``lean``: ``wide`` at the default training
+length; ``smoke``: tests)."""
+SPACES["lean"] = {
+    method: tuple(d for d in dims if d.name != "t_train") for method, dims in SPACES["wide"].items()
+}
 
 
 def _space(space: str, method: str) -> tuple[Dimension, ...]:

@@ -19,10 +19,18 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..pipeline.records import Evaluation
-from ..task import Case, ExperimentResult
+from ..task import Case, ExperimentResult, metric_key
 from ..task.paper import PAPER_LONG_HORIZON, PAPER_TABLE1
 
-__all__ = ["case_grid", "log_ticks", "metric_values", "paper_value", "run_case", "windows"]
+__all__ = [
+    "case_grid",
+    "draw_floors",
+    "log_ticks",
+    "metric_values",
+    "paper_value",
+    "run_case",
+    "windows",
+]
 
 
 def run_case(result: ExperimentResult) -> Case:
@@ -61,3 +69,30 @@ def log_ticks(ax, ticks: Sequence[int], xlabel: str) -> None:
     ax.set_xticks(ticks, [str(t) for t in ticks])
     ax.minorticks_off()
     ax.set_xlabel(xlabel)
+
+
+FLOORS = (
+    ("floor_mean_accuracy", ":", "floor: the training mean"),
+    ("floor_last_value_accuracy", "-.", "floor: the last value"),
+)
+"""The two floors of a run (metric, line style, legend label): predicting the training
+mean, and holding the last teacher-forced value."""
+
+
+def draw_floors(
+    ax,
+    evaluations: Sequence[Evaluation],
+    span: tuple[float, float] | None = None,
+    label: bool = True,
+) -> None:
+    """The floors' accuracy at the score window (mean over every run of
+    ``evaluations``) as grey lines across the axes, or across ``span`` of the x axis."""
+    window = windows(evaluations[0])[0]
+    for name, ls, what in FLOORS:
+        runs = [metric_values(ev, metric_key(name, window)) for ev in evaluations]
+        level = float(np.mean(np.concatenate(runs)))
+        style = {"color": "0.5", "ls": ls, "lw": 1, "label": what if label else None}
+        if span is None:
+            ax.axhline(level, **style)
+        else:
+            ax.hlines(level, *span, **style)

@@ -34,6 +34,7 @@ __all__ = [
     "chapter_setup",
     "glue_budget",
     "glue_figure",
+    "study_budget_text",
 ]
 
 LABEL = METHOD_LABEL
@@ -93,6 +94,25 @@ def budget_text(profile: Profile, tuned: bool = True) -> str:
         f"the {profile.name} profile: {profile.trials} Optuna trials per case on "
         f"{profile.n_tuning_seeds} tuning realisations, then {profile.n_eval_seeds} fresh "
         f"evaluation realisations of {profile.n_nodes}-node networks"
+    )
+
+
+def study_budget_text(profile: Profile) -> str:
+    """The budget of the tuned studies beyond the paper
+    (:func:`nwnbook.pipeline.beyond.study_profile`) in words."""
+    from ..pipeline.beyond import study_profile
+
+    p = study_profile(profile)
+    space = (
+        "the smoke space"
+        if p.space == "smoke"
+        else "the wide ranges at the default training length"
+    )
+    return (
+        f"the study budget of the {profile.name} profile: {p.trials} Optuna trials per "
+        f"study ({space}; the ridge λ searched exactly inside each trial, by TPE for VN) "
+        f"on {p.n_tuning_seeds} tuning realisations, then {p.n_eval_seeds} fresh "
+        "evaluation realisations"
     )
 
 

@@ -18,7 +18,7 @@ from matplotlib.figure import Figure
 
 from ..pipeline.records import Evaluation
 from ..task import metric_key
-from .panels import metric_values, windows
+from .panels import draw_floors, metric_values, windows
 from .style import LABEL
 
 __all__ = ["accuracy_by_system"]
@@ -38,8 +38,9 @@ def accuracy_by_system(evaluations: Mapping[tuple[str, str], Evaluation]) -> Fig
     -------
     Figure
         Two axes with a group of dots per series, one colour per method, the mean as a
-        bar: accuracy at the score window (diverged runs at 0; left) and valid
-        prediction time in Lyapunov times of the series (right).
+        bar: accuracy at the score window (diverged runs at 0; left, with the series'
+        two floors: predicting the training mean and holding the last value) and
+        valid prediction time in Lyapunov times of the series (right).
     """
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8), constrained_layout=True)
     slugs = list(dict.fromkeys(slug for slug, _ in evaluations))
@@ -63,6 +64,9 @@ def accuracy_by_system(evaluations: Mapping[tuple[str, str], Evaluation]) -> Fig
             )
             ax.scatter([x], [np.mean(y)], marker="_", s=160, color="k")
     window = windows(next(iter(evaluations.values())))[0]
+    for i, slug in enumerate(slugs):  # the floors of each series, across its group
+        evs = [ev for (s, _), ev in evaluations.items() if s == slug]
+        draw_floors(axes[0], evs, span=(i - 0.45, i + 0.45), label=i == 0)
     for ax in axes:
         ax.set_xticks(range(len(slugs)), [labels[s] for s in slugs], rotation=20, ha="right")
     axes[0].set(ylabel=f"autonomous accuracy (T = {window})", ylim=(0, 1.02))

@@ -63,6 +63,7 @@ from .mackey_glass import MackeyGlass
 from .metrics import JS_MAX, floors, js_distance, metric_key, nrmse, valid_prediction_time
 from .readout import RidgeProblem
 from .reservoirs import Reservoir, make_reservoir
+from .selection import SELECTIONS
 from .series import SeriesSource, as_series, series_from_dict
 
 __all__ = [
@@ -123,6 +124,11 @@ class ExperimentConfig:
         non-VN readout nodes (a seeded choice among the free nodes, as for VN); ``None``
         (default): every free node, as in the paper. The paper names readout selection
         for non-VN as an open question.
+    nonvn_select : str
+        How the ``nonvn_nodes`` are chosen (:data:`nwnbook.task.selection.SELECTIONS`):
+        ``random`` (default, seeded), ``far`` (most junction hops from the inputs),
+        ``variance``, ``decorrelated`` or ``greedy`` (from the teacher-forced training
+        rows only; :func:`nwnbook.task.selection.select_columns`).
     scheme, normalisation : str
         See :mod:`nwnbook.task.inputs`.
     washout : int
@@ -173,6 +179,7 @@ class ExperimentConfig:
     n_virtual: int = 20
     n_readout: int = 450
     nonvn_nodes: int | None = None
+    nonvn_select: str = "random"
     scheme: str = "weighted"
     normalisation: str = "centred"
     washout: int = 200
@@ -243,6 +250,16 @@ class ExperimentConfig:
         limit = "<= free nodes = n_nodes - n_inputs - n_ground"
         if self.nonvn_nodes is not None:
             check_int(f"nonvn_nodes (None or {limit})", self.nonvn_nodes, 1, free)
+        if self.nonvn_select not in SELECTIONS:
+            raise NwnbookError(
+                f"nonvn_select must be one of {', '.join(SELECTIONS)}; got {self.nonvn_select!r}"
+            )
+        if self.nonvn_select != "random" and (self.nonvn_nodes is None or self.method != "nonvn"):
+            raise NwnbookError(
+                f"nonvn_select={self.nonvn_select!r} chooses a non-VN readout among the free "
+                f"nodes: use it with method='nonvn' and nonvn_nodes (1 to {free}), or leave "
+                "it at 'random'"
+            )
         if self.method == "vn":
             check_int(f"n_readout ({limit})", self.n_readout, 1, free)
         if self.washout_in_train:
@@ -253,7 +270,8 @@ class ExperimentConfig:
             )
         steps = (self.teacher_inputs + self.horizon) * self.substeps
         features = self.n_features
-        readout = features // self.substeps
+        # recorded nodes: a non-VN subset is chosen after a teacher-forced run of every free node
+        readout = free if self.method == "nonvn" else features // self.substeps
         size = {
             "vn": f"n_readout={self.n_readout:,} x n_virtual={self.n_virtual}",
             "nonvn": f"nonvn_nodes={self.nonvn_nodes} or {free:,} free nodes",
@@ -508,6 +526,7 @@ def run_ridges(
     reservoir = make_reservoir(c, network, params, solver, progress)
     feats = reservoir.teacher(u[:m_total])
     rows = slice(c.washout, m_total - 1)
+    feats = feats[:, reservoir.choose_features(feats[rows], u[c.washout + 1 : m_total] - u[rows])]
     problem = RidgeProblem(feats[rows], u[c.washout + 1 : m_total], u[rows], bias=c.bias)
     after_teacher = reservoir.snapshot()
     shared_wall = time.perf_counter() - t_start

@@ -38,6 +38,7 @@ from ..model.network import paper_network
 from ..model.nvar import Nvar
 from .inputs import InputScheme, make_input_map
 from .readout import select_readout_nodes, vn_features
+from .selection import input_hops, select_columns
 
 if TYPE_CHECKING:
     from .experiment import ExperimentConfig
@@ -62,6 +63,12 @@ class Reservoir(Protocol):
         """Drive with the teacher-forced inputs ``u`` (shape (M,)); their feature rows,
         shape (M, F)."""
 
+    def choose_features(self, features: np.ndarray, residual: np.ndarray) -> slice | np.ndarray:
+        """The feature columns the readout uses, from the training rows ``features``
+        (shape (N, F)) and the readout's residual targets (shape (N,)): ``slice(None)``
+        for all of them, or column indices (a non-VN readout subset); the closed loop
+        then gives only those columns."""
+
     def closed_loop(self, first: float, horizon: int, predict: Predict) -> None:
         """Drive with ``first``, then ``horizon - 1`` times with ``predict`` of the
         features of the input before."""
@@ -78,8 +85,9 @@ class Reservoir(Protocol):
 
 class NanowireReservoir:
     """The paper's nanowire network: electrodes, readout nodes, input map and simulator
-    of a run (non-VN: every free node, or ``nonvn_nodes`` of them, once per input; VN:
-    ``n_readout`` nodes at ``n_virtual`` sub-steps)."""
+    of a run (non-VN: every free node, or ``nonvn_nodes`` of them chosen by
+    ``nonvn_select`` from the teacher-forced run, once per input; VN: ``n_readout``
+    nodes at ``n_virtual`` sub-steps)."""
 
     def __init__(
         self,
@@ -94,10 +102,10 @@ class NanowireReservoir:
         free = free_nodes(net.n_nodes, inputs, ground)
         if c.method == "vn":
             nodes = select_readout_nodes(free, c.n_readout, seed=c.electrode_seed)
-        elif c.nonvn_nodes is not None:
-            nodes = select_readout_nodes(free, c.nonvn_nodes, seed=c.electrode_seed)
-        else:
+        else:  # non-VN: the teacher-forced run records every free node (choose_features)
             nodes = free
+        self.subset = (c.method, c.nonvn_select, c.nonvn_nodes, c.electrode_seed)
+        self.mean_hops: float | None = None  # of a chosen non-VN subset
         self.network, self.inputs, self.ground, self.nodes = net, inputs, ground, nodes
         self.input_map = make_input_map(
             InputScheme(c.scheme, c.alpha, c.normalisation), c.n_inputs, c.weight_seed
@@ -117,6 +125,16 @@ class NanowireReservoir:
             progress=self.progress,
         )
         return vn_features(self.teacher_run.node_voltages, self.substeps)
+
+    def choose_features(self, features: np.ndarray, residual: np.ndarray) -> slice | np.ndarray:
+        method, criterion, k, seed = self.subset
+        if method != "nonvn" or k is None:  # VN's own readout nodes, or every free node
+            return slice(None)
+        hops = input_hops(self.network, self.inputs)[self.nodes]
+        columns = select_columns(criterion, k, features, residual, hops, seed)
+        self.nodes, self.mean_hops = self.nodes[columns], float(hops[columns].mean())
+        self.record = Record(nodes=tuple(int(n) for n in self.nodes))
+        return columns
 
     def closed_loop(self, first: float, horizon: int, predict: Predict) -> None:
         def feedback(k: int, voltages: np.ndarray) -> np.ndarray:
@@ -147,6 +165,11 @@ class NanowireReservoir:
             "inputs": self.inputs.tolist(),
             "ground": self.ground.tolist(),
             "readout_nodes": int(self.nodes.size),
+            **(
+                {}
+                if self.mean_hops is None
+                else {"readout_mean_hops": self.mean_hops, "readout_node_ids": self.nodes.tolist()}
+            ),
             "input_weights": self.input_map.weights.tolist(),
             "input_bias": self.input_map.bias.tolist(),
             "simulated_steps": int(sim.steps_done),
@@ -180,6 +203,9 @@ class EchoStateReservoir:
         self.x = states[-1].copy()
         self.steps += len(u)
         return states
+
+    def choose_features(self, features: np.ndarray, residual: np.ndarray) -> slice | np.ndarray:
+        return slice(None)
 
     def closed_loop(self, first: float, horizon: int, predict: Predict) -> None:
         x, u = self.x, first
@@ -221,6 +247,9 @@ class NvarReservoir:
         self.past = padded[padded.size - self.nvar.history :]
         self.steps += len(u)
         return self.nvar.features(padded)
+
+    def choose_features(self, features: np.ndarray, residual: np.ndarray) -> slice | np.ndarray:
+        return slice(None)
 
     def closed_loop(self, first: float, horizon: int, predict: Predict) -> None:
         window = np.concatenate([self.past, [first]])
