@@ -337,9 +337,12 @@ def _cmd_departures(args) -> int:
 
 
 def _cmd_beyond(args) -> int:
+    import optuna
+
     from .pipeline.beyond import STUDIES, run_study
     from .report.tables import markdown_table
 
+    optuna.logging.set_verbosity(optuna.logging.WARNING)  # many studies: tables, not trial lines
     prof = _profile(args)
     for name in args.study or STUDIES:
         _, path = run_study(name, prof, args.results, args.workers, progress=not args.quiet)

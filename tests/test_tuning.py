@@ -49,6 +49,19 @@ def test_two_workers_share_one_study_without_duplicates(tmp_path):
     )
 
 
+def test_workers_log_at_the_verbosity_of_the_process_that_started_them(tmp_path, capfd):
+    import optuna
+
+    store = str(tmp_path / "s.journal")
+    before = optuna.logging.get_verbosity()
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    try:
+        tune(Case("nonvn", 18), trials=2, profile="smoke", storage=store, workers=2)
+    finally:
+        optuna.logging.set_verbosity(before)
+    assert "Trial" not in capfd.readouterr().err  # no per-trial line from either worker
+
+
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [

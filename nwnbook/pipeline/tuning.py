@@ -397,6 +397,7 @@ class _StudyWork:
     prune: bool
     results: str
     ridge_search: str
+    verbosity: int
 
 
 def start_sampler(start: dict, seed: int):
@@ -482,8 +483,13 @@ def sampler_seed(seed: int, done: int, worker: int) -> int:
 
 
 def _optimise_in_child(work: _StudyWork) -> None:
-    """A spawned worker: dies with the ``tune`` that started it, then optimises."""
+    """A spawned worker: dies with the ``tune`` that started it, logs at the verbosity
+    of Optuna in that process (a book chapter or ``nwnbook beyond`` silences the
+    per-trial lines there, and so in every worker), then optimises."""
+    import optuna
+
     die_with_parent()
+    optuna.logging.set_verbosity(work.verbosity)
     _optimise(work)
 
 
@@ -635,6 +641,7 @@ def tune(
             prune=prune,
             results=str(results),
             ridge_search=ridge_search,
+            verbosity=optuna.logging.get_verbosity(),
         )
         for k, q in enumerate(quotas)
         if q > 0
