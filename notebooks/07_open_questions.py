@@ -163,8 +163,9 @@ glue("size-protocol-gap", f"{protocol_nonvn[0]:+.3f} ± {protocol_nonvn[1]:.3f}"
 larger = [n for n in sizes if n > paper_n]
 if gap_paper[0] >= -2 * gap_paper[1]:
     conjecture = (
-        "has nothing to explain here: at the paper's size the tuned non-VN is already "
-        "within two standard errors of the tuned VN, or ahead of it"
+        "finds no gap to close here: at the paper's size the tuned non-VN is within two "
+        "standard errors of the tuned VN, or ahead of it, so these runs cannot show a "
+        "larger network closing a gap"
     )
 elif not larger:
     conjecture = "cannot be tested in this profile: it has no size above the paper's"
