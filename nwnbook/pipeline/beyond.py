@@ -233,7 +233,7 @@ def other_systems(
 def tuned_study_systems(profile: Profile) -> tuple[SeriesSource, ...]:
     """The series of :func:`tuned_systems`: every series of :func:`study_systems` in the
     paper profile; Mackey–Glass at tau = 30 and the Lorenz flow in the quick profile
-    (tuning VN on a series costs about 5 minutes there); the smoke profile's two."""
+    (VN's study of a series took 4-8 minutes of trial time there); the smoke profile's two."""
     if profile.base_name in ("smoke", "paper"):
         return study_systems(profile)
     return (MackeyGlass(tau=30), Lorenz63())

@@ -51,6 +51,7 @@ import scipy.linalg
 import scipy.sparse.csgraph
 
 from ..errors import NwnbookError
+from .readout import select_readout_nodes
 
 if TYPE_CHECKING:
     from ..model.network import NanowireNetwork
@@ -102,7 +103,7 @@ def select_columns(
     if not (1 <= k <= f):
         raise NwnbookError(f"the readout subset must hold 1 to {f} nodes (the candidates), got {k}")
     if criterion == "random":
-        chosen = np.random.default_rng(seed).choice(f, size=k, replace=False)
+        chosen = select_readout_nodes(np.arange(f), k, seed)
     elif criterion == "far":
         if hops is None or np.shape(hops) != (f,):
             raise NwnbookError(f"criterion 'far' needs the hops of the {f} candidates")
