@@ -43,7 +43,9 @@ from myst_nb import glue
 from optuna.trial import TrialState
 
 from nwnbook.pipeline.protocol import load_evaluation, reproduce
-from nwnbook.pipeline.tuning import SPACES, make_storage, study_name, trial_params
+from nwnbook.pipeline.spaces import SPACES
+from nwnbook.pipeline.storage import make_storage
+from nwnbook.pipeline.tuning import chosen_trial, study_name, trial_params
 from nwnbook.report import figures
 from nwnbook.report.style import LABEL, case_label, chapter_setup, glue_budget, glue_figure
 from nwnbook.report.tables import markdown_table
@@ -76,7 +78,7 @@ for st in studies.values():
     print(
         f"{st.study_name:24s} {len(done)} completed and {len(pruned)} pruned trials"
         + (f" ({other} left unfinished by an interrupted worker)" if other else "")
-        + f", best {st.best_value:.3f} (trial {st.best_trial.number})"
+        + f", best {chosen_trial(st)[0].value:.3f} (trial {chosen_trial(st)[0].number})"
     )
 
 # %% [markdown]
@@ -139,13 +141,14 @@ rows = []
 for c, st in studies.items():
     params = ", ".join(
         f"{k} = {v:.3g}" if isinstance(v, float) else f"{k} = {v}"
-        for k, v in trial_params(st.best_trial).items()
+        for k, v in trial_params(chosen_trial(st)[0]).items()
     )
     best, default = (
         load_evaluation(c, PROFILE.name, source, results=LAYOUT.root).summary["accuracy_100"]
         for source in ("best", "default")
     )
-    rows.append([case_label(c), params, f"{st.best_value:.3f}", best.pm(3), default.pm(3)])
+    tuning = chosen_trial(st)[0].value
+    rows.append([case_label(c), params, f"{tuning:.3f}", best.pm(3), default.pm(3)])
 header = ["case", "hyperparameters of the best trial", "tuning accuracy"]
 header += ["evaluation accuracy (best)", "evaluation accuracy (defaults)"]
 display(Markdown(markdown_table(header, rows)))

@@ -257,6 +257,8 @@ def _cmd_tune(args) -> int:
         results=args.results,
         prune=not args.no_prune,
         ridge_search=args.ridge_search,
+        dask=args.dask,
+        progress=not args.quiet,
     )
     print(json.dumps(summary, indent=2))
     return 0
@@ -281,6 +283,7 @@ def _cmd_evaluate(args) -> int:
         progress=not args.quiet,
         force=args.force,
         ridge_search=args.ridge_search,
+        dask=args.dask,
     )
     stem = ResultsLayout(args.results, ev.profile).case_table(case, args.params, prof.n_windows)
     write_tables([ev], stem, {"profile": prof.name, "params": args.params})
@@ -312,6 +315,8 @@ def _cmd_reproduce(args) -> int:
         progress=not args.quiet,
         ridge_search=args.ridge_search,
         series=None if args.series is None and args.tau is None else _series(args),
+        seed=args.seed,
+        dask=args.dask,
     )
     layout = ResultsLayout(args.results, prof.name)
     print((layout.base / record["table"]).read_text())
@@ -327,7 +332,9 @@ def _cmd_departures(args) -> int:
     prof = _profile(args)
     layout = ResultsLayout(args.results, prof.name)
     factors = [get_factor(name) for name in args.factor] if args.factor else FACTORS
-    studies = factor_studies(prof, layout, factors, args.workers, progress=not args.quiet)
+    studies = factor_studies(
+        prof, layout, factors, args.workers, progress=not args.quiet, dask=args.dask
+    )
     rows = [row for f in factors for row in effect_rows(f, studies[f.name])]
     path = write_effects(
         rows, layout.departures, {"profile": prof.name, "factors": [f.name for f in factors]}
@@ -345,7 +352,9 @@ def _cmd_beyond(args) -> int:
     optuna.logging.set_verbosity(optuna.logging.WARNING)  # many studies: tables, not trial lines
     prof = _profile(args)
     for name in args.study or STUDIES:
-        _, path = run_study(name, prof, args.results, args.workers, progress=not args.quiet)
+        _, path = run_study(
+            name, prof, args.results, args.workers, not args.quiet, args.dask, args.seed
+        )
         rows = json.loads(path.read_text())["rows"]
         keys = [*STUDIES[name], "runs", "diverged", "accuracy_mean", "valid_steps_mean"]
         keys += [k for k in ("trials", "tuning_s") if k in rows[0]]
@@ -363,6 +372,13 @@ def _budget_args(p: argparse.ArgumentParser, workers_default: int | None = None)
         type=_positive_int,
         default=workers_default,
         help=f"local processes (default: {workers_default or 'all CPUs'})",
+    )
+    p.add_argument(
+        "--dask",
+        metavar="ADDRESS",
+        help="run the tasks on a Dask cluster: a scheduler address (tcp://host:8786) or "
+        "'local' (a local cluster of --workers one-thread processes); the numbers do not "
+        "change",
     )
     p.add_argument("--results", type=_results_dir, default=Path("results"), help="results root")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
@@ -395,6 +411,16 @@ def _protocol_args(
             type=_positive_int,
             help="windows per evaluation realisation (default 1; each a run of its own)",
         )
+
+
+def _study_seed_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--seed",
+        type=_nonneg_int,
+        default=0,
+        help="the studies' seed (batch b of a study is proposed by TPE seeded by (seed, b)); "
+        "default 0",
+    )
 
 
 def _case_args(p: argparse.ArgumentParser, required: bool = False) -> None:
@@ -501,7 +527,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="study name (default e.g. vn-tau18-wide-h500-seeded-quick: case, space, "
         "objective, profile)",
     )
-    p.add_argument("--seed", type=_nonneg_int, default=0, help="sampler seed")
+    _study_seed_arg(p)
     p.add_argument("--no-prune", action="store_true", help="never prune a trial early")
     _protocol_args(p, workers_default=1, windows=False)
     p.set_defaults(func=_cmd_tune)
@@ -535,6 +561,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="hyperparameter sources to evaluate (default: best default)",
     )
     _series_args(p, "instead of the paper's four cases, every method on this series")
+    _study_seed_arg(p)
     _protocol_args(p)
     p.set_defaults(func=_cmd_reproduce)
 
@@ -560,6 +587,7 @@ def build_parser() -> argparse.ArgumentParser:
         choices=list(STUDIES),
         help="studies to run (default: all of nwnbook.pipeline.beyond.STUDIES)",
     )
+    _study_seed_arg(p)
     _budget_args(p)
     p.set_defaults(func=_cmd_beyond)
 

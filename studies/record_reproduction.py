@@ -20,7 +20,8 @@ from pathlib import Path
 from nwnbook.pipeline.layout import ResultsLayout
 from nwnbook.pipeline.profiles import get_profile
 from nwnbook.pipeline.protocol import load_evaluation
-from nwnbook.pipeline.tuning import make_storage, study_name, trial_params
+from nwnbook.pipeline.storage import make_storage
+from nwnbook.pipeline.tuning import chosen_trial, study_name, trial_params
 from nwnbook.task.paper import BASELINE_CASES, CASES
 
 REPO = Path(__file__).resolve().parents[1]
@@ -64,9 +65,9 @@ def case_record(case, profile, layout: ResultsLayout, storage) -> dict:
         "trial_wall_s_total": sum(trial_wall),
         "trial_simulated_steps_total": sum(trial_steps),
         "trial_us_per_simulated_step": 1e6 * sum(trial_wall) / max(1, sum(trial_steps)),
-        "best_trial": study.best_trial.number,
-        "best_tuning_accuracy": study.best_value,
-        "best_params": trial_params(study.best_trial),
+        "best_trial": chosen_trial(study)[0].number,
+        "best_tuning_accuracy": chosen_trial(study)[0].value,
+        "best_params": trial_params(chosen_trial(study)[0]),
         "evaluations": {},
     }
     for source in ("best", "default"):

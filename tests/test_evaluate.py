@@ -11,7 +11,7 @@ from nwnbook.errors import NwnbookError
 from nwnbook.pipeline.layout import ResultsLayout
 from nwnbook.pipeline.protocol import EvaluationPlan, run_cached
 from nwnbook.pipeline.records import RunRecord, Stat, Summary
-from nwnbook.pipeline.runs import EVALUATION_SEEDS, EXPLORATION_SEEDS, iter_runs, run_many
+from nwnbook.pipeline.runs import EVALUATION_SEEDS, EXPLORATION_SEEDS, run_many
 from nwnbook.pipeline.tables import write_table
 from nwnbook.task import Case
 from nwnbook.task.experiment import ExperimentConfig
@@ -62,9 +62,11 @@ def test_run_many_inline_matches_the_configurations():
     assert all(np.isfinite(r.score) for r in recs)
 
 
-def test_iter_runs_wants_one_save_folder_per_configuration(tmp_path):
-    with pytest.raises(NwnbookError, match="save_dir must be one folder or one per"):
-        next(iter_runs([CFG, CFG.with_seed(1)], workers=1, save_dir=[tmp_path]))
+def test_runs_give_the_same_metrics_in_this_process_and_in_a_pool_of_workers():
+    configs = [CFG.with_seed(1), CFG.with_seed(2), CFG.with_seed(3)]
+    inline = run_many(configs, workers=1, progress=False)
+    pooled = run_many(configs, workers=2, progress=False)
+    assert [r.metrics for r in pooled] == [r.metrics for r in inline]
 
 
 def _plan(name: str, seeds: tuple[int, ...]) -> EvaluationPlan:
@@ -111,8 +113,8 @@ def test_a_run_another_evaluation_holds_is_copied_not_run_again(tmp_path):
     assert not wider.damaged_runs(layout)  # the copied file sits in b's own folder
 
 
-def test_iter_runs_of_nothing_yields_nothing():
-    assert list(iter_runs([], workers=2)) == []
+def test_running_no_configuration_returns_no_record():
+    assert run_many([], workers=2) == []
 
 
 def test_a_run_asked_for_by_two_new_evaluations_is_computed_once(tmp_path):

@@ -14,8 +14,8 @@ from nwnbook.pipeline.layout import ResultsLayout
 from nwnbook.pipeline.profiles import get_profile
 from nwnbook.pipeline.protocol import evaluate, load_evaluation, reproduce, resolve_params
 from nwnbook.pipeline.runs import EVALUATION_SEEDS
+from nwnbook.pipeline.spaces import SPACES, start_params
 from nwnbook.pipeline.tables import table_markdown, table_rows
-from nwnbook.pipeline.tuning import SPACES, start_params
 from nwnbook.task import BASELINE_CASES, CASES, Case
 from nwnbook.task.paper import PAPER_TABLE1
 from nwnbook.task.windows import window_start
@@ -144,8 +144,17 @@ def test_reproduce_writes_table1_for_every_case_and_source(smoke_results):
     }
     text = (root / "smoke" / "table1.md").read_text()
     assert "0.9045 ± 0.0386" in text  # the paper's VN tau 18 value sits beside ours
-    assert "git_commit" in text
+    assert text.rstrip().endswith("table1.json")  # where the provenance is
+    info = json.loads((root / "smoke" / "table1.json").read_text())["provenance"]
+    assert info["git_commit"] and info["slots"] == 2 and info["executor"] == "processes"
     assert (root / "smoke" / "table1.csv").read_text().count("\n") == len(rows) + 1
+
+
+def test_reproduce_writes_the_same_table_bytes_on_one_worker_as_on_two(smoke_results, tmp_path):
+    reproduce("smoke", workers=1, results=tmp_path, progress=False)
+    for name in ("table1.md", "table1.csv"):
+        one, two = (root / "smoke" / name for root in (tmp_path, smoke_results))
+        assert one.read_bytes() == two.read_bytes()
 
 
 def test_reproduce_again_reuses_everything(smoke_results):

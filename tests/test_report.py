@@ -22,7 +22,9 @@ from nwnbook.pipeline.beyond import Tuned
 from nwnbook.pipeline.layout import ResultsLayout
 from nwnbook.pipeline.profiles import get_profile
 from nwnbook.pipeline.protocol import load_evaluation, reproduce
-from nwnbook.pipeline.tuning import SPACES, make_storage, study_name
+from nwnbook.pipeline.spaces import SPACES
+from nwnbook.pipeline.storage import make_storage
+from nwnbook.pipeline.tuning import study_name
 from nwnbook.report import figures
 from nwnbook.report.style import case_label
 from nwnbook.report.tables import markdown_table

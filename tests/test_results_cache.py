@@ -11,7 +11,7 @@ from nwnbook.errors import NwnbookError
 from nwnbook.pipeline.layout import ResultsLayout
 from nwnbook.pipeline.protocol import evaluate, load_evaluation, reproduce
 from nwnbook.pipeline.records import Evaluation
-from nwnbook.pipeline.tuning import make_storage
+from nwnbook.pipeline.storage import make_storage
 from nwnbook.task import Case
 
 CASE = Case("nonvn", 18)

@@ -24,7 +24,6 @@ profile), and the ridge ``lambda`` searched exactly inside each trial except for
 from __future__ import annotations
 
 import json
-import os
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -37,14 +36,16 @@ from ..task.flows import HyperRossler, Lorenz63, Rossler
 from ..task.mackey_glass import MackeyGlass
 from ..task.selection import SELECTIONS
 from ..task.series import SeriesSource
+from .executors import make_executor
 from .layout import ResultsLayout
 from .profiles import Profile
-from .protocol import evaluation_plan, run_cached
+from .protocol import METHOD_COST, evaluation_plan, run_cached, run_jobs
 from .provenance import provenance
 from .records import Evaluation
 from .runs import EVALUATION_SEEDS
 from .sweeps import sweep_plans
 from .tables import write_table
+from .tuning import StudyRequest
 
 __all__ = [
     "NONVN_18",
@@ -120,30 +121,20 @@ class Tuned:
     study: dict
 
 
-def _tuned(cases: dict, results, workers, progress) -> dict:
-    """Tune every ``{key: (case, study profile)}``, then evaluate every best trial, the
-    evaluations of one study profile in one pool of workers."""
-    from .tuning import tune
-
-    studies, plans, groups = {}, {}, {}
-    for key, (case, prof) in cases.items():
-        search = study_ridge_search(case.method)
-        studies[key] = tune(
-            case,
-            profile=prof,
-            workers=workers or os.cpu_count() or 1,
-            results=results,
-            progress=progress,
-            ridge_search=search,
+def _tuned(cases: dict, results, workers, progress, dask=None, seed=0) -> dict:
+    """Tune every ``{key: (case, study profile)}`` and evaluate every best trial, all at
+    once through one executor (:func:`nwnbook.pipeline.protocol.run_jobs`)."""
+    requests = {
+        key: StudyRequest.of(
+            case, prof, ridge_search=study_ridge_search(case.method), seed=seed, results=results
         )
-        plans[key] = evaluation_plan(case, prof, "best", results=results, ridge_search=search)
-        groups.setdefault(prof.name, []).append(key)
-    out = {}
-    for name, keys in groups.items():  # one layout per study profile
-        layout = ResultsLayout(results, name)
-        evaluations = run_cached([plans[k] for k in keys], layout, workers, progress)
-        out.update(zip(keys, evaluations, strict=True))
-    return {key: Tuned(out[key], studies[key]) for key in cases}
+        for key, (case, prof) in cases.items()
+    }
+    order = sorted(requests, key=lambda k: METHOD_COST.get(requests[k].case.method, 2))
+    with make_executor(workers, dask) as ex:
+        jobs = run_jobs([requests[k] for k in order], [], ex, progress, desc="studies")
+    found = dict(zip(order, zip(jobs.best, jobs.studies, strict=True), strict=True))
+    return {key: Tuned(*found[key]) for key in cases}
 
 
 def tuned_sizes(
@@ -152,12 +143,14 @@ def tuned_sizes(
     case: Case = NONVN_18,
     workers: int | None = None,
     progress: bool = False,
+    dask: str | None = None,
+    seed: int = 0,
 ) -> dict[int, Tuned]:
     """``case`` tuned and evaluated on its own at each network size of
     :func:`study_sizes` (:func:`study_profile` at that size); ``{nodes: Tuned}``."""
     sizes = study_sizes(profile)["nodes"]
     cases = {n: (case, study_profile(profile, n)) for n in sizes}
-    return _tuned(cases, results, workers, progress)
+    return _tuned(cases, results, workers, progress, dask, seed)
 
 
 def readout_selection(
@@ -166,6 +159,7 @@ def readout_selection(
     case: Case = NONVN_18,
     workers: int | None = None,
     progress: bool = False,
+    dask: str | None = None,
 ) -> dict[tuple[str, int | None], Evaluation]:
     """``case`` (defaults) read from ``k`` free nodes chosen by every criterion of
     :data:`~nwnbook.task.selection.SELECTIONS`, for each subset size ``k`` of
@@ -189,7 +183,7 @@ def readout_selection(
         base = None if random else {"nonvn_select": criterion, "nonvn_nodes": values[0]}
         chosen = sweep_plans(profile, case, "nonvn_nodes", values, seeds, prefix, base=base)
         plans.update({(criterion, k): plan for k, plan in chosen.items()})
-    evaluations = run_cached(list(plans.values()), layout, workers=workers, progress=progress)
+    evaluations = run_cached(list(plans.values()), layout, workers, progress, dask=dask)
     return dict(zip(plans, evaluations, strict=True))
 
 
@@ -209,6 +203,7 @@ def other_systems(
     methods: tuple[str, ...] = SYSTEM_METHODS,
     workers: int | None = None,
     progress: bool = False,
+    dask: str | None = None,
 ) -> dict[tuple[str, str], Evaluation]:
     """Evaluations of every method's defaults on every series of :func:`study_systems`.
 
@@ -224,7 +219,7 @@ def other_systems(
         for m in methods
         if profile.window_draw == "seeded" or "nvar" not in m
     ]
-    evaluations = run_cached(plans, layout, workers=workers, progress=progress)
+    evaluations = run_cached(plans, layout, workers, progress, dask=dask)
     return {
         (p.case.series.slug, p.case.method): ev for p, ev in zip(plans, evaluations, strict=True)
     }
@@ -245,6 +240,8 @@ def tuned_systems(
     methods: tuple[str, ...] = SYSTEM_METHODS,
     workers: int | None = None,
     progress: bool = False,
+    dask: str | None = None,
+    seed: int = 0,
 ) -> dict[tuple[str, str], Tuned]:
     """Every method tuned (:func:`study_profile`) and evaluated on every series of
     :func:`tuned_study_systems`; ``{(series slug, method): Tuned}``, series in order (an
@@ -256,7 +253,7 @@ def tuned_systems(
         for m in methods
         if profile.window_draw == "seeded" or "nvar" not in m
     }
-    return _tuned(cases, results, workers, progress)
+    return _tuned(cases, results, workers, progress, dask, seed)
 
 
 STUDIES = {
@@ -273,21 +270,27 @@ def run_study(
     results: str | Path,
     workers: int | None = None,
     progress: bool = False,
+    dask: str | None = None,
+    seed: int = 0,
 ) -> tuple[dict, Path]:
     """Run (or read back) study ``name`` of :data:`STUDIES` and write its rows
     (:func:`study_rows`) as ``<results>/<profile>/beyond-<name>.{csv,json}`` with
-    provenance; the study's results and the path of the JSON file."""
+    provenance; the study's results and the path of the JSON file. ``dask`` runs it on
+    a Dask cluster; ``seed`` seeds the tuned studies."""
     if name not in STUDIES:
         raise NwnbookError(f"study must be one of {', '.join(STUDIES)}; got {name!r}")
     layout = ResultsLayout(results, profile.name)
+    run = {"workers": workers, "progress": progress, "dask": dask}
     if name == "sizes":
-        found = tuned_sizes(profile, results, workers=workers, progress=progress)
+        found = tuned_sizes(profile, results, **run, seed=seed)
     elif name == "readout":
-        found = readout_selection(profile, layout, workers=workers, progress=progress)
+        found = readout_selection(profile, layout, **run)
     else:
-        found = tuned_systems(profile, results, workers=workers, progress=progress)
+        found = tuned_systems(profile, results, **run, seed=seed)
     rows = study_rows(found, STUDIES[name])
     meta = {"study": name, "profile": profile.name, "budget": _budget(profile, name)}
+    if name != "readout":
+        meta["seed"] = seed
     stem = layout.base / f"beyond-{name}"
     write_table(rows, stem, provenance=provenance(meta))
     return found, stem.with_name(stem.name + ".json")

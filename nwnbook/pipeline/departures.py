@@ -187,9 +187,11 @@ def factor_studies(
     factors: Sequence[Factor] = FACTORS,
     workers: int | None = None,
     progress: bool = False,
+    dask: str | None = None,
 ) -> dict[str, dict]:
     """Evaluations of each factor's levels on the profile's exploration budget
-    (:func:`study_budget`), the runs of every factor in one pool of workers.
+    (:func:`study_budget`), the runs of every factor on one executor (``workers``
+    local processes, or the Dask cluster ``dask``).
 
     Returns
     -------
@@ -210,7 +212,7 @@ def factor_studies(
         for f in factors
     }
     flat = [plan for levels in plans.values() for plan in levels.values()]
-    evaluations = iter(run_cached(flat, layout, workers=workers, progress=progress))
+    evaluations = iter(run_cached(flat, layout, workers, progress, dask=dask))
     return {name: {level: next(evaluations) for level in levels} for name, levels in plans.items()}
 
 

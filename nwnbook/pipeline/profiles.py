@@ -1,15 +1,18 @@
 """Compute budgets of the protocol in one place: ``smoke``, ``quick``, ``paper``.
 
-=========  ======  ==============  ======================  =========================
-profile    trials  tuning seeds    network                 purpose
-=========  ======  ==============  ======================  =========================
-smoke      4       3 (0-2)         40 nodes, 4 inputs      tests, nbmake, CI (seconds)
-quick      6       3 (0-2)         paper size (500 nodes)  the default book build
-paper      50      3 (0-2)         paper size              the paper's protocol
-=========  ======  ==============  ======================  =========================
+=========  ======  =====  ==============  ============  ======================  ===============
+profile    trials  batch  tuning seeds    re-scoring    network                 purpose
+=========  ======  =====  ==============  ============  ======================  ===============
+smoke      4       2      3 (0-2)         top 2 on 3    40 nodes, 4 inputs      tests, CI
+quick      6       4      3 (0-2)         top 2 on 3-5  paper size (500 nodes)  the quick book
+paper      50      8      3 (0-2)         top 5 on 3-5  paper size              the paper
+=========  ======  =====  ==============  ============  ======================  ===============
 
-Tuning seeds (0-99) never overlap the exploration (100-199) or evaluation (1000+)
-seeds of :mod:`nwnbook.pipeline.runs`. Every profile places each realisation on its own
+A study asks its trials in batches of ``tuning_batch`` (fixed by the profile, never by
+the worker count: :mod:`nwnbook.pipeline.tuning`), then re-scores its ``rescore_top``
+best trials on ``n_rescore_seeds`` further tuning realisations and picks the best on
+all of them. Tuning seeds (0-99) never overlap the exploration (100-199) or evaluation
+(1000+) seeds of :mod:`nwnbook.pipeline.runs`. Every profile places each realisation on its own
 seeded window of the series (:mod:`nwnbook.task.windows`) and tunes on runs that must stay
 bounded for the long horizon (``tuning_horizon`` = 500); ``window_draw="fixed"`` and
 ``tuning_horizon=100`` are the paper's literal protocol.
@@ -76,6 +79,16 @@ class Profile:
         Closed-loop steps of a tuning run (>= the score window, 100). A run that diverges
         within them scores accuracy -1, so 500 rewards staying bounded over the long
         horizon; 100 is the paper's objective read literally (T = 100 only).
+    tuning_batch : int
+        Trials a study asks before it tells any of them (>= 1): the unit of parallel
+        tuning, and part of what makes a study (its trials depend on it, never on the
+        number of workers).
+    rescore_top : int
+        Best completed trials re-scored on the re-scoring realisations after the last
+        batch (0: none; the best trial is then the best tuning score).
+    n_rescore_seeds : int
+        Re-scoring realisations: the tuning seeds after the objective's
+        (:attr:`rescore_seeds`), never evaluated on.
     """
 
     name: str
@@ -90,6 +103,9 @@ class Profile:
     window_draw: str = "seeded"
     n_windows: int = 1
     tuning_horizon: int = 500
+    tuning_batch: int = 4
+    rescore_top: int = 0
+    n_rescore_seeds: int = 0
 
     def __post_init__(self) -> None:
         if self.window_draw not in WINDOW_DRAWS:
@@ -98,6 +114,15 @@ class Profile:
             )
         window_offsets(0, self.n_windows, self.window_draw)  # validates the pair
         check_int("tuning_horizon (>= the score window, 100)", self.tuning_horizon, low=100)
+        check_int("tuning_batch", self.tuning_batch, low=1)
+        check_int("rescore_top", self.rescore_top, low=0)
+        free = len(TUNING_SEEDS) - self.n_tuning_seeds
+        check_int(
+            "n_rescore_seeds (tuning seeds left after the objective's)",
+            self.n_rescore_seeds,
+            low=1 if self.rescore_top else 0,
+            high=free,
+        )
 
     def literal(self) -> Profile:
         """This budget with the paper's protocol read literally: one fixed window for
@@ -121,6 +146,12 @@ class Profile:
     def tuning_seeds(self) -> tuple[int, ...]:
         """The tuning realisations."""
         return TUNING_SEEDS[: self.n_tuning_seeds]
+
+    @property
+    def rescore_seeds(self) -> tuple[int, ...]:
+        """The re-scoring realisations: the next tuning seeds after :attr:`tuning_seeds`."""
+        n = self.n_tuning_seeds
+        return TUNING_SEEDS[n : n + self.n_rescore_seeds]
 
     def configure(
         self,
@@ -190,9 +221,21 @@ PROFILES = {
         n_inputs=4,
         space="smoke",
         max_t_train=300,
+        tuning_batch=2,
+        rescore_top=2,
+        n_rescore_seeds=1,
     ),
     "quick": Profile(
-        "quick", trials=6, n_tuning_seeds=3, n_eval_seeds=3, n_nodes=500, n_inputs=25, space="wide"
+        "quick",
+        trials=6,
+        n_tuning_seeds=3,
+        n_eval_seeds=3,
+        n_nodes=500,
+        n_inputs=25,
+        space="wide",
+        tuning_batch=4,
+        rescore_top=2,
+        n_rescore_seeds=3,
     ),
     "paper": Profile(
         "paper",
@@ -202,6 +245,9 @@ PROFILES = {
         n_nodes=500,
         n_inputs=25,
         space="wide",
+        tuning_batch=8,
+        rescore_top=5,
+        n_rescore_seeds=3,
     ),
 }
 

@@ -24,10 +24,9 @@ Hyperparameter sources (:data:`SOURCES`): ``best`` (the study's best trial), ``d
 from __future__ import annotations
 
 import json
-import os
 import shutil
 import time
-from collections.abc import Sequence
+from collections.abc import Generator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -37,12 +36,15 @@ from ..task import BASELINE_CASES, CASES, Case, ExperimentConfig
 from ..task.experiment import BASELINES
 from ..task.series import SOURCES as SOURCES_BY_KIND
 from ..task.series import SeriesSource
+from .coordinator import Driven, Stage, drive
+from .executors import Executor, make_executor
 from .layout import ResultsLayout, evaluation_name
 from .profiles import Profile, get_profile
 from .provenance import cpu_clock, provenance
 from .records import Evaluation, RunRecord, Summary
-from .runs import EVALUATION_SEEDS, iter_runs
+from .runs import EVALUATION_SEEDS, run_task, save_run
 from .tables import write_tables
+from .tuning import StudyRequest, coordinate, study_driver
 
 __all__ = [
     "SOURCES",
@@ -85,9 +87,9 @@ def resolve_params(
     if source != "best":
         raise NwnbookError(f"source must be one of {', '.join(SOURCES)}; got {source!r}")
     import optuna
-    from optuna.trial import TrialState
 
-    from .tuning import make_storage, study_name, trial_params
+    from .storage import make_storage
+    from .tuning import chosen_trial, study_name, trial_params
 
     prof = get_profile(profile)
     layout = ResultsLayout(results, prof.name)
@@ -101,19 +103,18 @@ def resolve_params(
             f"no study {name!r} in {storage}: run `nwnbook tune {_cli_case(case)} "
             f"--profile {prof.name}` first, or evaluate --params default"
         ) from None
-    complete = st.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
-    if not complete:
-        raise NwnbookError(f"study {name!r} in {storage} has no finished trial yet")
-    best = st.best_trial
+    best, selection = chosen_trial(st)
     params = trial_params(best)
     origin = {
         "source": "best",
         "ridge_search": ridge_search,
         "study": name,
         "storage": storage,
-        "finished_trials": len(complete),
+        "finished_trials": selection["finished_trials"],
         "best_trial": best.number,
         "best_tuning_accuracy": best.value,
+        "best_accuracy_all_tuning_realisations": selection["value"],
+        "rescored": selection["rescored"],
     }
     return params, "default", origin
 
@@ -184,34 +185,31 @@ def _copy_run(saved: tuple[RunRecord, Path], folder: Path) -> RunRecord:
     return record
 
 
-def run_cached(
-    plans: Sequence[EvaluationPlan],
-    layout: ResultsLayout,
-    workers: int | None = None,
-    progress: bool = True,
-    force: bool = False,
-) -> list[Evaluation]:
+def evaluation_driver(
+    plans: Sequence[EvaluationPlan], layout: ResultsLayout, force: bool = False
+) -> Generator[Stage, list, list[Evaluation]]:
     """Run each plan and save it as evaluation ``plan.name``, or read it back; one
-    :class:`Evaluation` per plan, in order.
+    :class:`Evaluation` per plan, in order (a driver of
+    :func:`nwnbook.pipeline.coordinator.drive`; :func:`run_cached` runs it alone).
 
     An existing file is reused when it has this
     :data:`~nwnbook.pipeline.records.EVALUATION_FORMAT`, still matches its digest,
     holds exactly the plan's run configurations and every run file it names is present
     and unchanged (unless ``force``); anything else is recomputed. The runs of all the
-    plans still to do share one pool of workers (no worker idles at the end of one
-    evaluation while the next waits), and each evaluation is saved as soon as its last
-    run is done. Trajectories are saved under ``layout.runs(name)``, one folder per
-    evaluation, so that no two evaluations share a run file. Plans of the same name
-    must hold the same runs (a sweep's shared defaults); they are run once. A run
-    that another evaluation of the profile already holds, with the same configuration
-    and an intact file, is copied rather than run again (``runs_reused`` counts them):
-    a second window per realisation adds only the new windows' runs.
+    plans still to do are one stage (no worker idles at the end of one evaluation
+    while the next waits); each run's file is saved by this process as soon as the run
+    is done, and each evaluation as soon as its last run is. Trajectories are saved
+    under ``layout.runs(name)``, one folder per evaluation, so that no two evaluations
+    share a run file. Plans of the same name must hold the same runs (a sweep's shared
+    defaults); they are run once. A run that another evaluation of the profile already
+    holds, with the same configuration and an intact file, is copied rather than run
+    again (``runs_reused`` counts them): a second window per realisation adds only the
+    new windows' runs.
 
-    Runs come back in order, so an evaluation is saved once its own runs and those of
-    every plan before it are done. An evaluation's ``wall_s`` is the wall time from the
-    previous evaluation's save (or the start) to its own, ``cpu_s`` the CPU time of the
-    runs it computed itself (``runs_reused`` were copied or computed for an earlier plan
-    of the call), and ``pooled_with`` names the evaluations that shared the pool.
+    An evaluation's ``wall_s`` is the wall time from the start of the driver to its own
+    save, ``cpu_s`` the CPU time of the runs it computed itself (``runs_reused`` were
+    copied or computed for another plan of the call), and ``pooled_with`` names the
+    evaluations that shared the stage.
     """
     unique: dict[str, EvaluationPlan] = {}
     for plan in plans:
@@ -240,30 +238,25 @@ def run_cached(
         for c in p.configs:
             if c not in known:
                 first.setdefault(c, p.name)
-    runs = iter_runs(
-        list(first),
-        workers=workers,
-        progress=progress,
-        save_dir=[layout.runs(name) for name in first.values()],
-    )
+    configs = list(first)
     fresh: dict[ExperimentConfig, RunRecord] = {}
     names = [p.name for p in todo]
-    last = time.perf_counter()
-    try:
-        for plan in todo:
+    waiting = list(todo)
+    t0 = time.perf_counter()
+
+    def save_ready() -> None:
+        for plan in list(waiting):
+            if not all((plan.name, c) in copied or c in fresh for c in plan.configs):
+                continue
             records = []
             for c in plan.configs:
                 if (plan.name, c) in copied:
                     records.append(copied[(plan.name, c)])
-                    continue
-                if c not in fresh:
-                    fresh[c] = next(runs)
-                if first[c] != plan.name:  # the same run asked for twice: copy the file
+                elif first[c] != plan.name:  # the same run asked for twice: copy the file
                     src = layout.runs(first[c]) / fresh[c].file
                     records.append(_copy_run((fresh[c], src), layout.runs(plan.name)))
                 else:
                     records.append(fresh[c])
-            now = time.perf_counter()
             computed = [
                 r for c, r in zip(plan.configs, records, strict=True) if first.get(c) == plan.name
             ]
@@ -271,16 +264,42 @@ def run_cached(
                 plan,
                 records,
                 layout,
-                wall_s=now - last,
+                wall_s=time.perf_counter() - t0,
                 cpu_s=float(sum(r.cpu_s for r in computed)),
                 pooled_with=[n for n in names if n != plan.name],
                 runs_reused=len(records) - len(computed),
             )
-            last = now
-        next(runs, None)  # lets the pool close and join
-    finally:
-        runs.close()  # stops the pool if anything above failed
+            waiting.remove(plan)
+
+    def on_result(i: int, value, seconds: float) -> None:
+        result, cpu = value
+        c = configs[i]
+        fresh[c] = save_run(result, cpu, layout.runs(first[c]))
+        save_ready()
+
+    save_ready()  # the plans whose runs were all copied
+    if configs:
+        yield Stage([run_task(c) for c in configs], on_result=on_result)
     return [done[p.name] for p in plans]
+
+
+def run_cached(
+    plans: Sequence[EvaluationPlan],
+    layout: ResultsLayout,
+    workers: int | None = None,
+    progress: bool = True,
+    force: bool = False,
+    executor: Executor | None = None,
+    dask: str | None = None,
+) -> list[Evaluation]:
+    """:func:`evaluation_driver` alone on ``executor`` (default: ``workers`` local
+    processes, at most the runs to do and the CPUs, or the Dask cluster ``dask``)."""
+    if executor is None:
+        n = sum(len(p.configs) for p in plans)
+        with make_executor(workers, dask, tasks=max(n, 1)) as ex:
+            return run_cached(plans, layout, progress=progress, force=force, executor=ex)
+    driver = evaluation_driver(plans, layout, force)
+    return drive({"evaluations": driver}, executor, progress, desc="runs").values["evaluations"]
 
 
 def _save(plan: EvaluationPlan, records: list, layout: ResultsLayout, **cost) -> Evaluation:
@@ -348,16 +367,72 @@ def evaluate(
     progress: bool = True,
     force: bool = False,
     ridge_search: str | None = None,
+    dask: str | None = None,
 ) -> Evaluation:
     """Run (or read back) the evaluation of :func:`evaluation_plan`.
 
     Writes ``evaluation/<name>.json`` under the profile's results and each run's
     trajectories under ``runs/<name>/`` (:class:`ResultsLayout`); a file with the same
-    run configurations is read back unless ``force``.
+    run configurations is read back unless ``force``. The runs go to ``workers`` local
+    processes, or to a Dask cluster (``dask``: an address or ``"local"``).
     """
     plan = evaluation_plan(case, profile, source, storage, study, space, results, ridge_search)
     layout = ResultsLayout(results, get_profile(profile).name)
-    return run_cached([plan], layout, workers=workers, progress=progress, force=force)[0]
+    return run_cached([plan], layout, workers, progress, force, dask=dask)[0]
+
+
+def tuned_driver(req: StudyRequest, storage) -> Generator[Stage, list, tuple[dict, Evaluation]]:
+    """A study (:func:`nwnbook.pipeline.tuning.study_driver`), then the evaluation of its
+    chosen trial; the study's summary and the evaluation."""
+    summary = yield from study_driver(req, storage)
+    plan = evaluation_plan(
+        req.case, req.profile, "best", req.storage, req.name, req.space, req.results,
+        req.ridge_search,
+    )
+    (evaluation,) = yield from evaluation_driver([plan], req.layout)
+    return summary, evaluation
+
+
+@dataclass(frozen=True)
+class Jobs:
+    """What :func:`run_jobs` did: each study's summary and its best trial's evaluation
+    (in the order of the requests), each group's evaluations, and the
+    :class:`~nwnbook.pipeline.coordinator.Driven` record (wall time, occupancy)."""
+
+    studies: list[dict]
+    best: list[Evaluation]
+    groups: list[list[Evaluation]]
+    driven: Driven
+
+
+def run_jobs(
+    requests: Sequence[StudyRequest],
+    groups: Sequence[tuple[ResultsLayout, Sequence[EvaluationPlan]]],
+    executor: Executor,
+    progress: bool = False,
+    desc: str = "tasks",
+) -> Jobs:
+    """Studies, each followed by the evaluation of its best trial, and groups of
+    evaluations that need no study, all at once through one executor.
+
+    The studies' chains go first (their stages wait on each other), the evaluation
+    groups fill the workers in between (:func:`nwnbook.pipeline.coordinator.drive`).
+    """
+    with coordinate(requests) as storages:
+        drivers: dict = {
+            ("study", k): tuned_driver(req, st)
+            for k, (req, st) in enumerate(zip(requests, storages, strict=True))
+        }
+        for k, (layout, plans) in enumerate(groups):
+            drivers[("group", k)] = evaluation_driver(plans, layout)
+        driven = drive(drivers, executor, progress=progress, desc=desc)
+    tuned = [driven.values[("study", k)] for k in range(len(requests))]
+    return Jobs(
+        studies=[t[0] for t in tuned],
+        best=[t[1] for t in tuned],
+        groups=[driven.values[("group", k)] for k in range(len(groups))],
+        driven=driven,
+    )
 
 
 def load_evaluation(
@@ -377,6 +452,11 @@ def load_evaluation(
     return Evaluation.load(path)
 
 
+METHOD_COST = {"vn": 0, "nonvn": 1}
+"""The order in which a run of many studies serves them (the longest chains first:
+VN, then non-VN, then the software baselines)."""
+
+
 def reproduce(
     profile: str | Profile = "quick",
     workers: int | None = None,
@@ -386,14 +466,20 @@ def reproduce(
     progress: bool = True,
     ridge_search: str | None = None,
     series: SeriesSource | int | None = None,
+    seed: int = 0,
+    dask: str | None = None,
 ) -> dict:
-    """Tune, evaluate and tabulate the paper's four cases, then the baselines, into
+    """Tune, evaluate and tabulate the paper's four cases and the baselines into
     ``<results>/<profile>/``; or, with ``series``, every method on that series.
 
-    Idempotent: finished studies and evaluations are reused. Writes ``table1.{md,csv,json}``
-    and ``reproduce.json`` (per-step wall and CPU time with provenance, and the history
-    of every call, so the cost of the run that computed the results is kept when a
-    later call only reuses them).
+    Every study, the evaluation of its best trial and the evaluations of the other
+    sources run at once through one executor (:func:`run_jobs`), so the workers stay
+    busy; the numbers do not depend on the executor or the worker count. Idempotent:
+    finished studies and evaluations are reused. Writes ``table1.{md,csv,json}`` (the
+    Markdown a pure function of the results; provenance in the JSON) and
+    ``reproduce.json`` (per-study and per-evaluation costs, the wall time and how full
+    the workers were, with provenance, and the history of every call, so the cost of
+    the run that computed the results is kept when a later call only reuses them).
 
     Parameters
     ----------
@@ -406,81 +492,89 @@ def reproduce(
     workers : int, optional
         Local processes for tuning and evaluation (default: all CPUs).
     storage : str, optional
-        Optuna storage URL shared by the four studies (default the profile's journal).
+        Optuna storage (database URL or journal file) of the studies (default the
+        profile's journal).
     sources : tuple of str
         Hyperparameters to evaluate (:data:`SOURCES`); ``best`` comes from the studies.
     ridge_search : {"tpe", "grid"}, optional
-        How the studies search the ridge (:data:`nwnbook.pipeline.tuning.RIDGE_SEARCHES`);
+        How the studies search the ridge (:data:`nwnbook.pipeline.spaces.RIDGE_SEARCHES`);
         default the profile's.
     series : SeriesSource or int, optional
         Another series (:mod:`nwnbook.task.series`; an integer is a Mackey–Glass delay):
         VN, non-VN and the baselines on it, tabulated in ``table-<series slug>``
         (``paper`` hyperparameters exist for the paper's cases only).
+    seed : int
+        The studies' seed (:func:`nwnbook.pipeline.tuning.tune`).
+    dask : str, optional
+        Run on a Dask cluster: a scheduler address or ``"local"``.
     """
-    from .tuning import tune
-
     prof = get_profile(profile)
     layout = ResultsLayout(results, prof.name)
     for s in sources:
         if s not in SOURCES:
             raise NwnbookError(f"sources must be among {', '.join(SOURCES)}; got {s!r}")
-    n = workers or os.cpu_count() or 1
     log = layout.reproduce_log
     if series is not None:  # its own log: the paper's compute record stays the paper's
         log = with_extension(layout.base / f"reproduce-{Case('vn', series).series.slug}", ".json")
     history = _history(log)  # a damaged log is refused before any work
     wall0, cpu0 = time.perf_counter(), cpu_clock()
-    steps: list[dict] = []
-    evaluations: list[Evaluation] = []
     if series is None:
         cases = CASES + BASELINE_CASES
     else:
         cases = tuple(Case(m, series) for m in ("vn", "nonvn", *BASELINES))
     # An NVAR has no random part: on one fixed window all its realisations are one run.
     cases = tuple(c for c in cases if prof.window_draw == "seeded" or "nvar" not in c.method)
+    own = {c: [s for s in sources if s != "paper" or c in CASES] for c in cases}
+    if any(not v for v in own.values()):
+        raise NwnbookError(
+            "--params paper exists for the paper's four cases only; "
+            f"{cases[0].series.label} has best and default"
+        )
+    tuned = sorted(
+        (c for c in cases if "best" in own[c]), key=lambda c: METHOD_COST.get(c.method, 2)
+    )
+    requests = [
+        StudyRequest.of(
+            c, prof, ridge_search=ridge_search, seed=seed, storage=storage, results=results
+        )
+        for c in tuned
+    ]
+    fixed = [
+        evaluation_plan(c, prof, src, storage, results=results, ridge_search=ridge_search)
+        for c in cases
+        for src in own[c]
+        if src != "best"
+    ]
+    with make_executor(workers, dask) as ex:
+        jobs = run_jobs(requests, [(layout, fixed)], ex, progress, desc="reproduce")
+        executor = ex.describe()
+    found = {(r.case, "best"): ev for r, ev in zip(requests, jobs.best, strict=True)}
+    found.update({(p.case, p.source): ev for p, ev in zip(fixed, jobs.groups[0], strict=True)})
+    studies = {r.case: st for r, st in zip(requests, jobs.studies, strict=True)}
+    evaluations: list[Evaluation] = []
+    steps: list[dict] = []
     for case in cases:
-        if "best" in sources:
-            t0, c0 = time.perf_counter(), cpu_clock()
-            summary = tune(
-                case,
-                profile=prof,
-                storage=storage,
-                workers=n,
-                results=results,
-                progress=progress,
-                ridge_search=ridge_search,
-            )
+        if case in studies:
+            st = studies[case]
             steps.append(
                 {
                     "step": f"tune {case.slug}",
-                    "wall_s": time.perf_counter() - t0,
-                    "cpu_s": cpu_clock() - c0,
-                    "trials_run": summary["trials_run_now"],
-                    "finished_trials": summary["finished_trials"],
-                    "trial_wall_s_total": summary["trial_wall_s_total"],
-                    "best_tuning_accuracy": summary["best_value"],
+                    "trials_run": st["trials_run_now"],
+                    "finished_trials": st["finished_trials"],
+                    "trial_wall_s_total": st["trial_wall_s_total"],
+                    "best_trial": st["best_trial"],
+                    "best_tuning_accuracy": st["best_tuning_value"],
+                    "best_accuracy_all_tuning_realisations": st["best_value"],
+                    "selection_bias": st["selection_bias"],
                 }
             )
-        t0, c0 = time.perf_counter(), cpu_clock()
-        own = [s for s in sources if s != "paper" or case in CASES]  # the paper's cases only
-        if not own:
-            raise NwnbookError(
-                "--params paper exists for the paper's four cases only; "
-                f"{case.series.label} has best and default"
-            )
-        plans = [
-            evaluation_plan(case, prof, source, storage, results=results, ridge_search=ridge_search)
-            for source in own
-        ]
-        case_evaluations = run_cached(plans, layout, workers=n, progress=progress)
-        evaluations += case_evaluations
+        mine = [found[(case, src)] for src in own[case]]
+        evaluations += mine
         steps.append(
             {
-                "step": f"evaluate {case.slug} {' + '.join(own)}",
-                "wall_s": time.perf_counter() - t0,
-                "cpu_s": cpu_clock() - c0,
-                "reused": all(ev.reused for ev in case_evaluations),
-                "computed_wall_s": sum(ev.provenance["wall_s"] for ev in case_evaluations),
+                "step": f"evaluate {case.slug} {' + '.join(own[case])}",
+                "reused": all(ev.reused for ev in mine),
+                "computed_cpu_s": sum(ev.provenance["cpu_s"] for ev in mine if not ev.reused),
             }
         )
     meta = {
@@ -490,21 +584,33 @@ def reproduce(
             "n_windows": prof.n_windows,
             "tuning_horizon": prof.tuning_horizon,
         },
-        "workers": n,
         "sources": list(sources),
         "ridge_search": ridge_search or prof.ridge_search,
+        "seed": seed,
+        "tuning": {
+            "trials": prof.trials,
+            "batch": prof.tuning_batch,
+            "rescore_top": prof.rescore_top,
+            "rescore_seeds": list(prof.rescore_seeds),
+        },
         "series": None if series is None else cases[0].series.to_dict(),
     }
     stem = layout.table1 if series is None else layout.series_table(cases[0].series)
     if prof.n_windows > 1:  # never overwrites the one-window table
         stem = stem.with_name(f"{stem.name}-w{prof.n_windows}")
-    table = write_tables(evaluations, stem, meta)
+    table = write_tables(evaluations, stem, meta, **executor)
     record = {
         "profile": prof.name,
         "table": table.name,
         "steps": steps,
         "provenance": provenance(
-            meta, wall_s=time.perf_counter() - wall0, cpu_s=cpu_clock() - cpu0
+            meta,
+            wall_s=time.perf_counter() - wall0,
+            cpu_s=cpu_clock() - cpu0,
+            **executor,
+            task_s=jobs.driven.task_s,
+            tasks=jobs.driven.tasks,
+            occupancy=jobs.driven.occupancy,
         ),
     }
     tmp = log.with_name(log.name + ".tmp")

@@ -165,12 +165,20 @@ def write_table(rows: list[dict], path: str | Path, provenance: dict | None = No
             )
 
 
-def write_tables(evaluations: list[Evaluation], stem: str | Path, meta: dict | None = None) -> Path:
-    """Write ``stem.md`` (Markdown with provenance), ``stem.csv`` and ``stem.json``."""
+def write_tables(
+    evaluations: list[Evaluation], stem: str | Path, meta: dict | None = None, **run
+) -> Path:
+    """Write ``stem.md`` (Markdown), ``stem.csv`` and ``stem.json``.
+
+    The Markdown is a pure function of the evaluations and ``meta`` (what defines the
+    numbers: profile, protocol, seed), so the same results give the same bytes; the
+    provenance (command, date, commit, versions) and ``run`` (how it ran: executor,
+    workers) go into the JSON.
+    """
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
     rows = table_rows(evaluations)
-    info = provenance(meta or {})
+    info = provenance(meta or {}, **run)
     write_table(rows, stem, provenance=info)
     seeds = sorted({s for ev in evaluations for s in ev.seeds})
     text = (
@@ -179,12 +187,10 @@ def write_tables(evaluations: list[Evaluation], stem: str | Path, meta: dict | N
         f"closed-loop steps; evaluation seeds {seeds}; "
         "a diverged run scores NRMSE 2 (accuracy −1) and JS √ln2.\n\n"
         + table_markdown(rows)
-        + "\n"
-        + "Provenance: "
-        + json.dumps({k: info[k] for k in ("command", "date", "git_commit", "versions")})
-        + "\n"
     )
     if meta:
         text += "\nRun: " + json.dumps(meta) + "\n"
+    sidecar = with_extension(stem, ".json").name
+    text += f"\nProvenance (command, date, commit, versions): {sidecar}\n"
     with_extension(stem, ".md").write_text(text)
     return with_extension(stem, ".md")

@@ -1,54 +1,60 @@
-"""Hyperparameter tuning with Optuna (paper section 2.5), resumable and parallel.
+"""Hyperparameter tuning with Optuna (paper section 2.5): the same command, the same study.
 
-One seeded TPE study per case (method and series). The objective of a trial is the mean
-closed-loop accuracy over the score window (T = 100) on the profile's *tuning*
-realisations (:data:`nwnbook.pipeline.profiles.TUNING_SEEDS`, never evaluated on), each
-on its own window of the series (the profile's ``window_draw``); a run that diverges
-within the profile's ``tuning_horizon`` (500 closed-loop steps: it must stay bounded
-over the long horizon too; 100 reads the paper literally) counts as accuracy -1, so the
-trial still completes (:func:`run_score`). The first trial of a new study is the
-project defaults clipped into the space (:func:`start_params`); TPE takes over after
-it. A median pruner (after :data:`PRUNE_STARTUP` trials) stops a trial after one or two
-realisations when its running mean is below the median of earlier trials at that point;
-pruned trials count towards the budget, and only completed trials can be the best.
-Search spaces are data (:data:`SPACES`):
+One seeded TPE study per case (method and series), searched over a space of
+:mod:`nwnbook.pipeline.spaces`. A study is a pure function of its command: the case,
+the profile, the space, the ridge search, ``seed`` and the profile's batch size; never
+of the worker count, the executor, the host, a process id or the clock.
 
-``paper``
-    The paper's: VN lambda in [1e-6, 1] (log), alpha in [0.005, 2], N_r,VN in [10, 474]
-    (the paper's 497 exceeds the free nodes), T in [0.05, 1] s, t_train fixed at 1,000;
-    non-VN lambda in [1e-6, 1e-1] (log), alpha in [0.04, 0.7], t_train in
-    [20,000, 40,000].
-``wide``
-    Widened where the paper's own values or this model's exploration lie outside:
-    alpha up to 4 (the paper's VN alpha is 3.094), lambda down to 1e-9, VN t_train up
-    to 5,000, non-VN t_train from 2,000.
-``lean``
-    ``wide`` without the training length (held at the defaults): for the studies that
-    tune many cases or large networks (:mod:`nwnbook.pipeline.beyond`).
-``smoke``
-    Tiny ranges for tests.
+**Batches.** One coordinator (the process that runs :func:`tune`) asks the trials in
+batches of ``profile.tuning_batch``: batch ``b`` holds trial numbers ``bB ... bB + B -
+1``. Its proposals come from a TPE sampler (constant liar) seeded by (``seed``, ``b``)
+that sees exactly the finished trials of the earlier batches (:func:`propose`); trial 0
+is the project defaults clipped into the space (:func:`~nwnbook.pipeline.spaces.
+start_params`). The batch's trials are written to the storage as ``RUNNING`` before any
+runs, evaluated in parallel by any executor (:mod:`nwnbook.pipeline.executors`), and
+each is told as soon as it finishes; the next batch is asked only when all of them
+are told.
 
-Storage: the profile's journal file
-(:attr:`~nwnbook.pipeline.layout.ResultsLayout.journal`) by default, or any Optuna storage
-URL (``sqlite:///...``, ``postgresql://user@host/db``) so that workers on
-several machines join one study. A study runs until it holds the requested number of
-*finished* trials; rerunning the same command continues it, and trials that finished
-before an interruption are kept. Local workers (``workers``) split the remaining trials
-between them, so the count is exact. Interruptions are repaired before more trials run
-(:func:`recover_study`): a trial left ``RUNNING`` by a dead process of this host is
-marked ``FAIL`` and run again, and the defaults are queued again if no trial holds them.
-A worker that dies makes :func:`tune` raise (naming its exit code) instead of
-returning a study short of its budget. Workers on other machines stop when the study
-holds enough finished trials (Optuna's ``MaxTrialsCallback``), so they can overshoot by
-at most one trial each.
+**Objective** (:func:`score_params`). The mean closed-loop accuracy over the score
+window (T = 100) on the profile's tuning realisations (seeds 0, 1, 2, each on its own
+window of the series), the same realisations for every trial (common random numbers,
+so that trials differ by their hyperparameters only); a run that diverges within the
+profile's ``tuning_horizon`` (500 closed-loop steps) scores accuracy -1
+(:func:`run_score`).
+
+**Pruning** (:func:`prune_thresholds`). After each realisation but the last, a trial
+stops (``PRUNED``) when its running mean is below the median of the running means, at
+that realisation, of the completed trials of *earlier batches*, once there are
+:data:`PRUNE_STARTUP` of them; never against trials of its own batch, whose order of
+completion is a matter of timing.
+
+**Choice of the best trial** (:func:`rescore_choice`). After the last batch, the
+profile's ``rescore_top`` best completed trials are re-scored on ``n_rescore_seeds``
+further tuning realisations (never evaluation seeds), and the best trial is the one
+with the best mean over all its realisations. The study keeps both scores of every
+re-scored trial (study user attribute ``rescore``), so the selection bias (tuning
+score minus re-score) is a published number.
+
+**Interruptions.** The coordinator holds the study's lock
+(:class:`~nwnbook.pipeline.storage.StudyLock`). Killed at any point (SIGINT, SIGKILL),
+the same command again finds the study's finished trials, re-runs the ``RUNNING`` ones
+with their stored parameters, asks what is missing of the batch again (checking that
+the proposals it already holds come out the same), and ends with exactly the trials of
+an uninterrupted run. A study made by an earlier nwnbook (whose sampler mixed the host
+and the process id into its seed) has no record of how it was made and is refused, as
+is a study made by another command (another case, profile, seed, ...).
+
+Storage: the profile's journal file by default, or any Optuna database URL as the
+record of the study (:func:`~nwnbook.pipeline.storage.make_storage`). Only the
+coordinator writes to it; workers, local or on a Dask cluster, only compute.
 """
 
 from __future__ import annotations
 
-import json
+import contextlib
 import time
 import warnings
-import zlib
+from collections.abc import Generator, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -56,276 +62,53 @@ import numpy as np
 
 from ..errors import NwnbookError, check_int
 from ..task import Case, metric_key
-from ..task.experiment import METHODS, NRMSE_DIVERGED, ExperimentResult, run_ridges
+from ..task.experiment import NRMSE_DIVERGED, ExperimentResult, run_ridges
+from .coordinator import Stage, Task, drive
+from .executors import make_executor, task_key
 from .layout import ResultsLayout
 from .profiles import Profile, get_profile
 from .provenance import cpu_clock
-from .workers import die_with_parent, is_alive, spawn_context, worker_count, worker_identity
+from .spaces import check_ridge_search, ridge_grid, searched, space_dimensions, start_params
+from .storage import StudyLock, lock_folder, make_storage
 
 __all__ = [
-    "RIDGE_SEARCHES",
-    "SPACES",
-    "Dimension",
-    "make_storage",
-    "objective",
-    "recover_study",
+    "FINISHED",
+    "PRUNE_STARTUP",
+    "STUDY_FORMAT",
+    "StudyRequest",
+    "TrialScore",
+    "TrialTask",
+    "chosen_trial",
+    "coordinate",
+    "propose",
+    "prune_thresholds",
+    "rescore_choice",
     "run_score",
+    "run_trial",
     "sampler_seed",
-    "start_params",
-    "start_sampler",
+    "score_params",
+    "study_driver",
     "study_name",
     "trial_params",
     "tune",
 ]
 
-
-@dataclass(frozen=True)
-class Dimension:
-    """One searched hyperparameter (a field of :class:`ExperimentConfig`)."""
-
-    name: str
-    low: float
-    high: float
-    log: bool = False
-    integer: bool = False
-
-    def __post_init__(self) -> None:
-        if not (self.low < self.high) or (self.log and self.low <= 0):
-            raise NwnbookError(
-                f"search dimension {self.name!r} must have low < high (and low > 0 when "
-                f"log), got [{self.low}, {self.high}]"
-            )
-
-    def suggest(self, trial):
-        """Draw the value of this dimension for an Optuna trial."""
-        if self.integer:
-            return trial.suggest_int(self.name, int(self.low), int(self.high), log=self.log)
-        return trial.suggest_float(self.name, self.low, self.high, log=self.log)
-
-
-D = Dimension
-SPACES: dict[str, dict[str, tuple[Dimension, ...]]] = {
-    "paper": {
-        "vn": (
-            D("ridge", 1e-6, 1.0, log=True),
-            D("alpha", 0.005, 2.0),
-            D("n_readout", 10, 474, integer=True),
-            D("period", 0.05, 1.0),
-        ),
-        "nonvn": (
-            D("ridge", 1e-6, 1e-1, log=True),
-            D("alpha", 0.04, 0.7),
-            D("t_train", 20_000, 40_000, integer=True),
-        ),
-    },
-    "wide": {
-        "vn": (
-            D("ridge", 1e-9, 1.0, log=True),
-            D("alpha", 0.05, 4.0, log=True),
-            D("n_readout", 10, 474, integer=True),
-            D("period", 0.05, 1.0, log=True),
-            D("t_train", 1000, 5000, integer=True),
-        ),
-        "nonvn": (
-            D("ridge", 1e-9, 1e-1, log=True),
-            D("alpha", 0.04, 2.0, log=True),
-            D("t_train", 2000, 40_000, integer=True),
-        ),
-        "esn": (
-            D("ridge", 1e-10, 1e-2, log=True),
-            D("alpha", 0.05, 2.0, log=True),
-            D("esn_radius", 0.1, 1.5),
-            D("esn_leak", 0.05, 1.0, log=True),
-            D("t_train", 1000, 10_000, integer=True),
-        ),
-        **{
-            nvar: (
-                D("ridge", 1e-10, 1e-2, log=True),
-                D("nvar_delays", 1, 10, integer=True),
-                D("nvar_stride", 1, 12, integer=True),
-                D("t_train", 1000, 10_000, integer=True),
-            )
-            for nvar in ("nvar", "nvar3")
-        },
-    },
-    "smoke": {
-        "vn": (
-            D("ridge", 1e-6, 1.0, log=True),
-            D("alpha", 0.1, 2.0),
-            D("n_readout", 5, 30, integer=True),
-            D("period", 0.05, 0.2),
-        ),
-        "nonvn": (
-            D("ridge", 1e-8, 1e-2, log=True),
-            D("alpha", 0.1, 2.0),
-            D("t_train", 100, 300, integer=True),
-        ),
-        "esn": (
-            D("ridge", 1e-8, 1e-2, log=True),
-            D("alpha", 0.1, 2.0),
-            D("esn_radius", 0.3, 1.2),
-        ),
-        **{
-            nvar: (
-                D("ridge", 1e-8, 1e-2, log=True),
-                D("nvar_delays", 1, 4, integer=True),
-                D("nvar_stride", 1, 5, integer=True),
-            )
-            for nvar in ("nvar", "nvar3")
-        },
-    },
-}
-"""Search spaces by name and method (``paper``: the paper's ranges, nanowire methods only;
-``wide``: wider ranges and the baselines; ``lean``: ``wide`` at the default training
-length; ``smoke``: tests)."""
-SPACES["lean"] = {
-    method: tuple(d for d in dims if d.name != "t_train") for method, dims in SPACES["wide"].items()
-}
-
-
-def _space(space: str, method: str) -> tuple[Dimension, ...]:
-    if method not in METHODS:
-        raise NwnbookError(f"method must be one of {METHODS}, got {method!r}")
-    if space not in SPACES:
-        raise NwnbookError(f"space must be one of {', '.join(SPACES)}; got {space!r}")
-    dims = SPACES[space].get(method, ())
-    if not dims:
-        raise NwnbookError(f"search space {space!r} is empty for method {method!r}")
-    return dims
-
-
-RIDGE_SEARCHES = ("tpe", "grid")
-"""How a study searches the ridge ``lambda``: ``tpe`` (a dimension of the TPE search, like
-every other hyperparameter) or ``grid`` (inside each trial, exactly, over
-:func:`ridge_grid`: the trial simulates each realisation once and fits and runs one
-readout per ``lambda`` from it, :func:`nwnbook.task.experiment.run_ridges`; TPE searches
-only the hyperparameters that change the simulation)."""
-
-
-def _check_ridge_search(ridge_search: str) -> str:
-    if ridge_search not in RIDGE_SEARCHES:
-        raise NwnbookError(
-            f"ridge_search must be one of {', '.join(RIDGE_SEARCHES)}; got {ridge_search!r}"
-        )
-    return ridge_search
-
-
-def ridge_grid(case: Case, profile: Profile, space: str) -> list[float]:
-    """The ``lambda`` values a ``grid`` trial tries: one per decade of the space's ridge
-    range, both ends included, plus the defaults' ``lambda`` (so the first trial, the
-    defaults, is scored with its own readout too)."""
-    (dim,) = [d for d in _space(space, case.method) if d.name == "ridge"]
-    decades = round(np.log10(dim.high / dim.low))
-    grid = {float(v) for v in np.geomspace(dim.low, dim.high, decades + 1)}
-    default = profile.configure(case).ridge
-    if dim.low <= default <= dim.high:
-        grid.add(float(default))
-    return sorted(grid)
+STUDY_FORMAT = 2
+"""Version of the record a study keeps of how it was made (its user attribute
+``nwnbook``); 2: batched, seeded by (seed, batch), re-scored top trials. A study
+without it was made by the earlier, unreproducible sampler and is refused."""
+PRUNE_STARTUP = 8
+"""Completed trials of earlier batches before a trial can be pruned."""
+FINISHED = ("COMPLETE", "PRUNED")
+"""Trial states that count towards a study's trial budget."""
 
 
 def study_name(case: Case, space: str, profile: Profile, ridge_search: str = "tpe") -> str:
     """Default study name, e.g. ``vn-tau18-wide-h500-seeded-quick``: case, space,
     ``-ridgegrid`` when the ridge is searched inside each trial, the profile's
     :attr:`~nwnbook.pipeline.profiles.Profile.objective_tag` and its name."""
-    inner = "-ridgegrid" if _check_ridge_search(ridge_search) == "grid" else ""
+    inner = "-ridgegrid" if check_ridge_search(ridge_search) == "grid" else ""
     return f"{case.slug}-{space}{inner}-{profile.objective_tag}-{profile.name}"
-
-
-def make_storage(storage: str | None, layout: ResultsLayout):
-    """An Optuna storage: the layout's journal file, or the given URL / journal file path.
-
-    A journal is read at once; a damaged one is refused, naming the file.
-    """
-    import optuna
-
-    if storage is None:
-        path = layout.journal
-    elif "://" in storage:
-        if storage.rstrip("/") == "sqlite:" or storage.endswith(":memory:"):
-            raise NwnbookError(
-                f"storage {storage!r} is in memory: it would vanish with this process and "
-                "cannot be shared by workers; use a file (sqlite:///studies.db) or a server"
-            )
-        try:
-            # Heartbeats let any worker fail, and queue again, a trial whose process died
-            # on any machine (Optuna checks them before each trial it starts).
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
-                retry = optuna.storages.RetryHeartbeatStaleTrialCallback(max_retry=3)
-                return optuna.storages.RDBStorage(
-                    storage,
-                    heartbeat_interval=HEARTBEAT_S,
-                    grace_period=4 * HEARTBEAT_S,
-                    heartbeat_stale_trial_callback=retry,
-                )
-        except Exception as exc:  # sqlalchemy errors of every kind: bad URL, no server
-            raise NwnbookError(f"storage {storage!r} cannot be used: {exc}") from exc
-    else:
-        path = Path(storage)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    try:
-        backend = optuna.storages.journal.JournalFileBackend(str(path))
-        store = optuna.storages.JournalStorage(backend)
-        store.get_all_studies()  # reads the whole journal now, so damage is found here
-    except (json.JSONDecodeError, UnicodeDecodeError, KeyError) as exc:
-        raise NwnbookError(
-            f"{path}: the Optuna journal is damaged ({exc}); move it aside to start the "
-            "studies again (its finished trials cannot be read)"
-        ) from None
-    return store
-
-
-def objective(
-    case: Case,
-    params: dict,
-    profile: Profile,
-    trial=None,
-    ridges: list[float] | None = None,
-) -> tuple[float, dict]:
-    """Mean :func:`run_score` of ``params`` on the profile's tuning realisations.
-
-    With ``ridges``, each realisation is simulated once and scored for every ``lambda``
-    (:func:`nwnbook.task.experiment.run_ridges`); the value is the best mean over the
-    ``lambda`` values, and ``info["ridge"]`` the ``lambda`` that gives it. With an Optuna
-    ``trial``, the running (best) mean is reported after each realisation but the last,
-    and the trial is pruned (``optuna.TrialPruned``, after its partial results are
-    stored as user attributes) when the study's pruner says so.
-    """
-    import optuna
-
-    runs = profile.realisations(case, profile.tuning_seeds, params, profile.tuning_horizon)
-    grid = ridges if ridges is not None else [runs[0].ridge]
-    accs: list[list[float]] = []  # [realisation][ridge]
-    diverged: list[list[bool]] = []
-
-    def best() -> tuple[int, float]:
-        means = np.mean(accs, axis=0)
-        k = int(np.argmax(means))
-        return k, float(means[k])
-
-    def info(k: int) -> dict:
-        out = {
-            "accuracies": [a[k] for a in accs],
-            "diverged": int(sum(d[k] for d in diverged)),
-        }
-        if ridges is not None:
-            out["ridge"] = grid[k]
-            out["ridge_scores"] = [float(v) for v in np.mean(accs, axis=0)]
-        return out
-
-    for i, config in enumerate(runs):
-        results = run_ridges(config, grid)
-        accs.append([run_score(r) for r in results])
-        diverged.append([bool(r.metrics["diverged"]) for r in results])
-        if trial is not None and i < len(runs) - 1:
-            k, value = best()
-            trial.report(value, step=i)
-            if trial.should_prune():
-                for name, v in info(k).items():
-                    trial.set_user_attr(name, v)
-                raise optuna.TrialPruned(f"pruned after {i + 1} of {len(runs)} realisations")
-    k, value = best()
-    return value, info(k)
 
 
 def run_score(result: ExperimentResult) -> float:
@@ -337,24 +120,180 @@ def run_score(result: ExperimentResult) -> float:
     return float(result.metrics[metric_key("accuracy", result.config.score_window)])
 
 
-HEARTBEAT_S = 30
-"""Heartbeat interval (s) of trials in database storages; a trial silent for four
-intervals is failed and queued again (at most three times)."""
-PRUNE_STARTUP = 8
-"""Trials that finish unpruned before the median pruner starts (per study)."""
-FINISHED = ("COMPLETE", "PRUNED")
-"""Trial states that count towards a study's trial budget."""
+@dataclass(frozen=True)
+class TrialScore:
+    """What a trial's runs gave.
+
+    Attributes
+    ----------
+    value : float
+        Mean :func:`run_score` over the realisations run (for a ``grid`` trial, at the
+        best ``lambda``).
+    pruned : bool
+        Stopped early by :func:`prune_thresholds`.
+    intermediate : tuple of float
+        The running mean after each realisation but the last (the pruning's steps).
+    accuracies : tuple of float
+        One score per realisation run.
+    diverged : int
+        Realisations that diverged.
+    ridge : float or None
+        The ``lambda`` a ``grid`` trial chose.
+    ridge_scores : tuple of float or None
+        A ``grid`` trial's mean score for every ``lambda`` of the grid.
+    """
+
+    value: float
+    pruned: bool
+    intermediate: tuple[float, ...]
+    accuracies: tuple[float, ...]
+    diverged: int
+    ridge: float | None = None
+    ridge_scores: tuple[float, ...] | None = None
+
+    def user_attrs(self) -> dict:
+        """The trial's user attributes in the study."""
+        out = {"accuracies": list(self.accuracies), "diverged": self.diverged}
+        if self.ridge is not None:
+            out["ridge"] = self.ridge
+            out["ridge_scores"] = list(self.ridge_scores)
+        return out
 
 
-def start_params(case: Case, profile: Profile, space: str, ridge_search: str = "tpe") -> dict:
-    """The first trial of a new study: the profile's configuration of the project
-    defaults (:data:`nwnbook.task.paper.DEFAULTS`), clipped into the search space, so that
-    a study never reports worse than the defaults on its own tuning realisations."""
-    base = profile.configure(case)
-    out = {}
-    for d in _searched(space, case.method, ridge_search):
-        value = min(max(getattr(base, d.name), d.low), d.high)
-        out[d.name] = round(value) if d.integer else float(value)
+def score_params(
+    case: Case,
+    params: dict,
+    profile: Profile,
+    seeds: Sequence[int] | None = None,
+    ridges: Sequence[float] | None = None,
+    thresholds: Sequence[float] | None = None,
+) -> TrialScore:
+    """Score ``params`` on realisations ``seeds`` (default the profile's tuning seeds),
+    one after another.
+
+    With ``ridges``, each realisation is simulated once and scored for every ``lambda``
+    (:func:`nwnbook.task.experiment.run_ridges`); the value is the best mean over the
+    ``lambda`` values. With ``thresholds`` (one per realisation but the last; see
+    :func:`prune_thresholds`), the trial stops after realisation ``i`` when its
+    running mean is below ``thresholds[i]``.
+    """
+    seeds = profile.tuning_seeds if seeds is None else tuple(seeds)
+    runs = profile.realisations(case, seeds, params, profile.tuning_horizon)
+    grid = list(ridges) if ridges is not None else [runs[0].ridge]
+    accs: list[list[float]] = []  # [realisation][ridge]
+    diverged: list[list[bool]] = []
+    intermediate: list[float] = []
+
+    def best() -> tuple[int, float]:
+        means = np.mean(accs, axis=0)
+        k = int(np.argmax(means))
+        return k, float(means[k])
+
+    def score(pruned: bool) -> TrialScore:
+        k, value = best()
+        return TrialScore(
+            value=value,
+            pruned=pruned,
+            intermediate=tuple(intermediate),
+            accuracies=tuple(a[k] for a in accs),
+            diverged=int(sum(d[k] for d in diverged)),
+            ridge=grid[k] if ridges is not None else None,
+            ridge_scores=(
+                tuple(float(v) for v in np.mean(accs, axis=0)) if ridges is not None else None
+            ),
+        )
+
+    for i, config in enumerate(runs):
+        results = run_ridges(config, grid)
+        accs.append([run_score(r) for r in results])
+        diverged.append([bool(r.metrics["diverged"]) for r in results])
+        if i < len(runs) - 1:
+            intermediate.append(best()[1])
+            if thresholds is not None and intermediate[-1] < thresholds[i]:
+                return score(pruned=True)
+    return score(pruned=False)
+
+
+def prune_thresholds(history, n_steps: int, startup: int | None = None) -> tuple | None:
+    """The pruning thresholds of a batch from the trials of the earlier batches.
+
+    Threshold ``i`` is the median of the intermediate values at step ``i`` of the
+    completed trials in ``history``; None (no pruning) while fewer than ``startup``
+    (default :data:`PRUNE_STARTUP`) completed trials exist.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as T
+    >>> done = [T(state=T(name="COMPLETE"), intermediate_values={0: v, 1: v}) for v in
+    ...         (0.1, 0.5, 0.9)]
+    >>> prune_thresholds(done, 2, startup=3)
+    (0.5, 0.5)
+    >>> prune_thresholds(done, 2, startup=4) is None
+    True
+    """
+    startup = PRUNE_STARTUP if startup is None else startup
+    done = [t for t in history if t.state.name == "COMPLETE"]
+    if len(done) < startup or n_steps == 0:
+        return None
+    return tuple(
+        float(np.median([t.intermediate_values[i] for t in done if i in t.intermediate_values]))
+        for i in range(n_steps)
+    )
+
+
+@dataclass(frozen=True)
+class TrialTask:
+    """One trial's work for a worker: score ``params`` of ``case`` in ``profile`` on
+    ``seeds`` (:func:`score_params`)."""
+
+    case: Case
+    profile: Profile
+    params: dict
+    seeds: tuple[int, ...]
+    ridges: tuple[float, ...] | None = None
+    thresholds: tuple[float, ...] | None = None
+
+
+def run_trial(task: TrialTask) -> TrialScore:
+    """A worker's task: :func:`score_params` of a :class:`TrialTask`."""
+    return score_params(
+        task.case, task.params, task.profile, task.seeds, task.ridges, task.thresholds
+    )
+
+
+def sampler_seed(seed: int, batch: int) -> int:
+    """The TPE seed of batch ``batch`` of a study seeded ``seed``
+    (``numpy.random.SeedSequence([seed, batch])``).
+
+    Examples
+    --------
+    >>> sampler_seed(0, 1) == sampler_seed(0, 1) != sampler_seed(0, 2)
+    True
+    """
+    return int(np.random.SeedSequence([seed, batch]).generate_state(1)[0])
+
+
+def propose(history, dims, batch: int, size: int, seed: int, start: dict) -> list[dict]:
+    """The parameters of the ``size`` trials of batch ``batch``.
+
+    A TPE sampler (constant liar) seeded by :func:`sampler_seed` asks them one after
+    another in an in-memory copy of ``history`` (the finished trials of the earlier
+    batches), each seeing the ones asked before it as running; batch 0's first trial is
+    ``start``. A pure function of its arguments.
+    """
+    import optuna
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        sampler = optuna.samplers.TPESampler(seed=sampler_seed(seed, batch), constant_liar=True)
+        mem = optuna.create_study(direction="maximize", sampler=sampler)
+        mem.add_trials(history)
+        if batch == 0:
+            mem.enqueue_trial(start)
+        out = []
+        for _ in range(size):
+            trial = mem.ask()
+            out.append({d.name: d.suggest(trial) for d in dims})
     return out
 
 
@@ -366,12 +305,308 @@ def trial_params(trial) -> dict:
     return params
 
 
-def _searched(space: str, method: str, ridge_search: str) -> tuple[Dimension, ...]:
-    """The dimensions TPE searches: all, or all but the ridge when it is searched inside."""
-    dims = _space(space, method)
-    if _check_ridge_search(ridge_search) == "grid":
-        dims = tuple(d for d in dims if d.name != "ridge")
-    return dims
+def rescore_choice(candidates: list[dict]) -> dict:
+    """The re-scored trial with the best mean over all its realisations (ties: the lower
+    trial number).
+
+    Each candidate is ``{"number", "tuning": [scores], "rescore": [scores]}``; returns
+    the chosen one with ``value``, the mean over ``tuning + rescore``.
+
+    Examples
+    --------
+    >>> rescore_choice([{"number": 3, "tuning": [0.9], "rescore": [0.5]},
+    ...                 {"number": 1, "tuning": [0.8], "rescore": [0.8]}])["number"]
+    1
+    """
+    scored = [{**c, "value": float(np.mean([*c["tuning"], *c["rescore"]]))} for c in candidates]
+    return max(scored, key=lambda c: (c["value"], -c["number"]))
+
+
+@dataclass(frozen=True)
+class StudyRequest:
+    """One study to run: what makes it (case, profile, space, ridge search, seed,
+    pruning) and where it lives (name, storage, results root), and the finished trials
+    wanted (default the profile's)."""
+
+    case: Case
+    profile: Profile
+    space: str
+    ridge_search: str
+    seed: int = 0
+    prune: bool = True
+    trials: int | None = None
+    name: str | None = None
+    storage: str | None = None
+    results: str = "results"
+
+    @classmethod
+    def of(
+        cls,
+        case: Case,
+        profile: str | Profile = "quick",
+        space: str | None = None,
+        ridge_search: str | None = None,
+        **kw,
+    ) -> StudyRequest:
+        """A request with the profile's defaults filled in and everything checked."""
+        prof = get_profile(profile)
+        space = space or prof.space
+        ridge_search = check_ridge_search(ridge_search or prof.ridge_search)
+        space_dimensions(space, case.method)  # validate before any storage is touched
+        if kw.get("trials") is not None:
+            check_int("trials", kw["trials"], low=1)
+        check_int("seed", kw.get("seed", 0), low=0)
+        kw["results"] = str(kw.get("results", "results"))
+        return cls(case, prof, space, ridge_search, **kw)
+
+    @property
+    def study(self) -> str:
+        """The study's name (:func:`study_name` unless given)."""
+        return self.name or study_name(self.case, self.space, self.profile, self.ridge_search)
+
+    @property
+    def layout(self) -> ResultsLayout:
+        return ResultsLayout(self.results, self.profile.name)
+
+    @property
+    def wanted(self) -> int:
+        return self.profile.trials if self.trials is None else self.trials
+
+    def record(self) -> dict:
+        """What the study keeps of how it was made (its user attribute ``nwnbook``)."""
+        p = self.profile
+        return {
+            "format": STUDY_FORMAT,
+            "method": self.case.method,
+            "series": self.case.series.to_dict(),
+            "profile": p.name,
+            "n_nodes": p.n_nodes,
+            "n_inputs": p.n_inputs,
+            "objective": p.objective_tag,
+            "tuning_seeds": list(p.tuning_seeds),
+            "space": self.space,
+            "ridge_search": self.ridge_search,
+            "seed": self.seed,
+            "batch_size": p.tuning_batch,
+            "prune": self.prune,
+            "rescore_top": p.rescore_top,
+            "rescore_seeds": list(p.rescore_seeds),
+        }
+
+
+def _open_study(req: StudyRequest, storage):
+    """The request's study, created with its record, or an existing one whose record
+    matches (else a clear error)."""
+    import optuna
+
+    study = optuna.create_study(
+        study_name=req.study,
+        storage=storage,
+        direction="maximize",
+        load_if_exists=True,
+        sampler=optuna.samplers.RandomSampler(seed=0),  # never asked: tell only
+    )
+    want = req.record()
+    have = study.user_attrs.get("nwnbook")
+    if have is None:
+        if study.get_trials(deepcopy=False):
+            raise NwnbookError(
+                f"study {req.study} in {req.storage or req.layout.journal} was made by an "
+                "earlier nwnbook whose sampler was not reproducible (it mixed the host and "
+                "the process id into its seed); move the journal aside (or use another "
+                "--study name) to compute it again"
+            )
+        study.set_user_attr("nwnbook", want)
+        return study
+    for key, value in want.items():
+        if have.get(key) != value:
+            raise NwnbookError(
+                f"study {req.study} was made with {key} = {have.get(key)!r}, not "
+                f"{value!r}: it belongs to another command; use another --study name"
+            )
+    return study
+
+
+def _tell(study, number: int, score: TrialScore, wall_s: float) -> None:
+    """Write a finished trial: its user attributes and intermediate values, then (last,
+    so that a trial cut off in between stays ``RUNNING`` and is run again) its state."""
+    from optuna.trial import TrialState
+
+    storage = study._storage
+    tid = storage.get_trial_id_from_study_id_trial_number(study._study_id, number)
+    for key, value in {**score.user_attrs(), "wall_s": wall_s}.items():
+        storage.set_trial_user_attr(tid, key, value)
+    for step, value in enumerate(score.intermediate):
+        storage.set_trial_intermediate_value(tid, step, value)
+    if score.pruned:
+        study.tell(number, state=TrialState.PRUNED)
+    else:
+        study.tell(number, score.value)
+
+
+def _add_running(study, params: dict, dims, batch: int, number: int) -> None:
+    import optuna
+    from optuna.trial import TrialState
+
+    distributions = {d.name: _distribution(d) for d in dims}
+    study.add_trial(
+        optuna.trial.create_trial(
+            state=TrialState.RUNNING,
+            params=params,
+            distributions=distributions,
+            user_attrs={"batch": batch},
+        )
+    )
+    made = len(study.get_trials(deepcopy=False))
+    if made != number + 1:
+        raise NwnbookError(
+            f"study {study.study_name}: trial {number} came out as number {made - 1}; "
+            "another process is writing this study"
+        )
+
+
+def _distribution(d):
+    from optuna.distributions import FloatDistribution, IntDistribution
+
+    if d.integer:
+        return IntDistribution(int(d.low), int(d.high), log=d.log)
+    return FloatDistribution(d.low, d.high, log=d.log)
+
+
+def _same(held: dict, proposed: dict) -> bool:
+    return held.keys() == proposed.keys() and all(held[k] == proposed[k] for k in held)
+
+
+def chosen_trial(study):
+    """The study's best trial after re-scoring (:func:`rescore_choice`) and its record
+    ``selection``; the best tuning score when the study has no re-scoring.
+
+    Raises
+    ------
+    NwnbookError
+        When the study has no completed trial or its choice has not been made yet.
+    """
+    from optuna.trial import TrialState
+
+    complete = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    if not complete:
+        raise NwnbookError(f"study {study.study_name!r} has no completed trial yet")
+    selection = study.user_attrs.get("selection")
+    if selection is None:
+        raise NwnbookError(
+            f"study {study.study_name!r} has not chosen its best trial yet (it was "
+            "interrupted before re-scoring): rerun the same tune or reproduce command"
+        )
+    (trial,) = [t for t in complete if t.number == selection["best_trial"]]
+    return trial, selection
+
+
+def study_driver(req: StudyRequest, storage) -> Generator[Stage, list, dict]:
+    """The coordinator's side of one study (a driver of
+    :func:`nwnbook.pipeline.coordinator.drive`): batches until the study holds
+    ``req.wanted`` finished trials, then the re-scoring; returns the study's summary."""
+    prof, case = req.profile, req.case
+    study = _open_study(req, storage)
+    dims = searched(req.space, case.method, req.ridge_search)
+    ridges = ridge_grid(case, prof, req.space) if req.ridge_search == "grid" else None
+    start = start_params(case, prof, req.space, req.ridge_search)
+    B = prof.tuning_batch
+    n_steps = prof.n_tuning_seeds - 1
+    held = study.get_trials(deepcopy=False)
+    target = max(req.wanted, len(held))
+    ran = 0
+    for b in range(-(-target // B)):
+        lo, hi = b * B, min((b + 1) * B, target)
+        trials = study.get_trials(deepcopy=False)
+        mine = {t.number: t for t in trials if lo <= t.number < hi}
+        if len(mine) == hi - lo and all(t.state.is_finished() for t in mine.values()):
+            continue
+        history = [t for t in trials if t.number < lo]
+        if any(not t.state.is_finished() for t in history):
+            raise NwnbookError(
+                f"study {req.study}: a trial before batch {b} is unfinished; the study was "
+                "written by something other than this coordinator"
+            )
+        proposals = propose(history, dims, b, B, req.seed, start)
+        for j, number in enumerate(range(lo, hi)):
+            if number in mine:
+                if not _same(mine[number].params, proposals[j]):
+                    raise NwnbookError(
+                        f"study {req.study}: trial {number} holds {mine[number].params}, but "
+                        f"this code proposes {proposals[j]}: the study was made by other "
+                        "code or package versions; use those, or another --study name"
+                    )
+            else:
+                _add_running(study, proposals[j], dims, b, number)
+        thresholds = prune_thresholds(history, n_steps) if req.prune else None
+        todo = [n for n in range(lo, hi) if n not in mine or not mine[n].state.is_finished()]
+        tasks = [
+            TrialTask(case, prof, proposals[n - lo], prof.tuning_seeds, ridges, thresholds)
+            for n in todo
+        ]
+
+        def tell(i: int, score: TrialScore, seconds: float, todo=todo) -> None:
+            _tell(study, todo[i], score, seconds)
+
+        yield Stage([Task(run_trial, t, task_key(run_trial, t)) for t in tasks], on_result=tell)
+        ran += len(tasks)
+    yield from _rescore(req, study)
+    return _summary(req, study, ran)
+
+
+def _rescore(req: StudyRequest, study) -> Generator[Stage, list, None]:
+    """Re-score the top trials (those not yet re-scored) and record the choice."""
+    from optuna.trial import TrialState
+
+    prof = req.profile
+    complete = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    top = sorted(complete, key=lambda t: (-t.value, t.number))[: prof.rescore_top]
+    done = dict(study.user_attrs.get("rescore", {}))
+    todo = [t for t in top if str(t.number) not in done]
+    tasks = [TrialTask(req.case, prof, trial_params(t), prof.rescore_seeds) for t in todo]
+
+    def keep(i: int, score: TrialScore, seconds: float) -> None:
+        done[str(todo[i].number)] = {
+            "seeds": list(prof.rescore_seeds),
+            "accuracies": list(score.accuracies),
+            "diverged": score.diverged,
+            "value": score.value,
+            "tuning_value": todo[i].value,
+            "wall_s": seconds,
+        }
+        study.set_user_attr("rescore", done)
+
+    if tasks:
+        yield Stage([Task(run_trial, t, task_key(run_trial, t)) for t in tasks], on_result=keep)
+    if top and prof.rescore_top:
+        chosen = rescore_choice(
+            [
+                {
+                    "number": t.number,
+                    "tuning": t.user_attrs["accuracies"],
+                    "rescore": done[str(t.number)]["accuracies"],
+                }
+                for t in top
+            ]
+        )
+    else:  # no re-scoring: the best tuning score
+        best = top[0] if top else max(complete, key=lambda t: (t.value, -t.number))
+        chosen = {"number": best.number, "value": best.value}
+    bias = [
+        done[str(t.number)]["tuning_value"] - done[str(t.number)]["value"]
+        for t in top
+        if str(t.number) in done
+    ]
+    study.set_user_attr(
+        "selection",
+        {
+            "finished_trials": len(study.get_trials(deepcopy=False, states=_states())),
+            "rescored": [t.number for t in top] if prof.rescore_top else [],
+            "best_trial": chosen["number"],
+            "value": chosen["value"],
+            "selection_bias": float(np.mean(bias)) if bias else None,
+        },
+    )
 
 
 def _states():
@@ -380,166 +615,44 @@ def _states():
     return tuple(TrialState[s] for s in FINISHED)
 
 
-@dataclass(frozen=True)
-class _StudyWork:
-    """One local worker's share of a study (picklable for spawned processes)."""
-
-    case: Case
-    trials: int
-    quota: int
-    profile: Profile
-    storage: str
-    name: str
-    space: str
-    sampler_seed: int
-    start: dict
-    progress: bool
-    prune: bool
-    results: str
-    ridge_search: str
-    verbosity: int
-
-
-def start_sampler(start: dict, seed: int):
-    """TPE (seeded, constant liar for concurrent workers) whose trial number 0 takes the
-    ``start`` parameters.
-
-    Trial numbers are handed out by the storage, so however many processes start on an
-    empty study at once, exactly one of them evaluates the defaults first; queueing them
-    instead would let every process queue its own copy.
-    """
-    import optuna
-
-    tpe = optuna.samplers.TPESampler(seed=seed, constant_liar=True)
-
-    class StartThenTPE(optuna.samplers.BaseSampler):
-        def infer_relative_search_space(self, study, trial):
-            return {} if trial.number == 0 else tpe.infer_relative_search_space(study, trial)
-
-        def sample_relative(self, study, trial, search_space):
-            return tpe.sample_relative(study, trial, search_space)
-
-        def sample_independent(self, study, trial, param_name, param_distribution):
-            if trial.number == 0 and param_name in start:
-                return start[param_name]
-            return tpe.sample_independent(study, trial, param_name, param_distribution)
-
-        def before_trial(self, study, trial):
-            tpe.before_trial(study, trial)
-
-        def after_trial(self, study, trial, state, values):
-            tpe.after_trial(study, trial, state, values)
-
-        def reseed_rng(self):
-            tpe.reseed_rng()
-
-    return StartThenTPE()
-
-
-def _optimise(work: _StudyWork) -> None:
-    import optuna
-    from threadpoolctl import threadpool_limits
-
-    profile = get_profile(work.profile)
-    dims = _searched(work.space, work.case.method, work.ridge_search)
-    ridges = ridge_grid(work.case, profile, work.space) if work.ridge_search == "grid" else None
-    pruner = (
-        optuna.pruners.MedianPruner(n_startup_trials=PRUNE_STARTUP)
-        if work.prune
-        else optuna.pruners.NopPruner()
-    )
-    study = optuna.load_study(
-        study_name=work.name,
-        storage=make_storage(work.storage, ResultsLayout(work.results, profile.name)),
-        sampler=start_sampler(work.start, work.sampler_seed),
-        pruner=pruner,
-    )
-
-    def run(trial) -> float:
-        trial.set_user_attr("worker", worker_identity())
-        params = {d.name: d.suggest(trial) for d in dims}
-        t0 = time.perf_counter()
-        try:
-            value, info = objective(work.case, params, profile, trial=trial, ridges=ridges)
-        finally:
-            trial.set_user_attr("wall_s", time.perf_counter() - t0)
-        for name, v in info.items():
-            trial.set_user_attr(name, v)
-        return value
-
-    stop = optuna.study.MaxTrialsCallback(work.trials, states=_states())
-    with threadpool_limits(1):
-        study.optimize(run, n_trials=work.quota, callbacks=[stop], show_progress_bar=work.progress)
-
-
-def sampler_seed(seed: int, done: int, worker: int) -> int:
-    """The TPE seed of local worker ``worker`` of a process that found ``done`` finished
-    trials: ``seed`` mixed (``numpy.random.SeedSequence``) with ``done``, ``worker``, this
-    host and this process id."""
-    ident = worker_identity()
-    host = zlib.crc32(ident["host"].encode())
-    mixed = np.random.SeedSequence([seed, done, worker, host, ident["pid"]])
-    return int(mixed.generate_state(1)[0])
-
-
-def _optimise_in_child(work: _StudyWork) -> None:
-    """A spawned worker: dies with the ``tune`` that started it, logs at the verbosity
-    of Optuna in that process (a book chapter or ``nwnbook beyond`` silences the
-    per-trial lines there, and so in every worker), then optimises."""
-    import optuna
-
-    die_with_parent()
-    optuna.logging.set_verbosity(work.verbosity)
-    _optimise(work)
-
-
-def _params_of(trial) -> dict:
-    """The parameters a trial has or was enqueued with."""
-    return dict(trial.params) or dict(trial.system_attrs.get("fixed_params", {}))
-
-
-def _same_params(a: dict, b: dict) -> bool:
-    return a.keys() == b.keys() and all(
-        a[k] == b[k] or (isinstance(a[k], float) and abs(a[k] - b[k]) <= 1e-12 * abs(b[k]))
-        for k in a
-    )
-
-
-def recover_study(study, start: dict) -> dict:
-    """Make an interrupted study whole before more trials run.
-
-    A trial left ``RUNNING`` by a process of this host that no longer exists (killed,
-    or its machine restarted) is marked ``FAIL`` and its parameters are queued again.
-    Then, if the study has trials but none finished, queued or running holds the start
-    parameters (:func:`start_params`), they are queued, so that a study always evaluates
-    the defaults, however its first trial ended (a new study's trial 0 takes them from
-    :func:`start_sampler`). Trials of other hosts are left alone.
-
-    Returns
-    -------
-    dict
-        ``{"failed": [trial numbers], "requeued_start": bool}``.
-    """
+def _summary(req: StudyRequest, study, ran: int) -> dict:
     from optuna.trial import TrialState
 
-    failed = []
-    for t in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
-        if is_alive(t.user_attrs.get("worker")) is False:
-            study.tell(t.number, state=TrialState.FAIL)
-            study.enqueue_trial(t.params, user_attrs={"retry_of": t.number})
-            failed.append(t.number)
-    keep = (TrialState.COMPLETE, TrialState.PRUNED, TrialState.WAITING, TrialState.RUNNING)
-    # Trial 0 takes the start parameters (start_sampler), even before it has suggested
-    # them, so it holds them unless it failed.
-    held = any(
-        t.number == 0 or _same_params(_params_of(t), start)
-        for t in study.get_trials(deepcopy=False, states=keep)
-    )
-    # An empty study needs nothing: its trial number 0 takes the start (start_sampler).
-    requeue = not held and bool(study.get_trials(deepcopy=False))
-    if requeue:
-        study.enqueue_trial(start)
-    return {"failed": failed, "requeued_start": requeue}
+    finished = study.get_trials(deepcopy=False, states=_states())
+    complete = [t for t in finished if t.state == TrialState.COMPLETE]
+    best, selection = chosen_trial(study)
+    return {
+        "study": req.study,
+        "storage": req.storage or str(req.layout.journal),
+        "space": req.space,
+        "ridge_search": req.ridge_search,
+        "profile": req.profile.name,
+        "seed": req.seed,
+        "batch_size": req.profile.tuning_batch,
+        "finished_trials": len(finished),
+        "pruned_trials": len(finished) - len(complete),
+        "best_trial": best.number,
+        "best_value": selection["value"],
+        "best_tuning_value": best.value,
+        "best_params": trial_params(best),
+        "selection_bias": selection["selection_bias"],
+        "trials_run_now": ran,
+        "trial_wall_s_total": float(sum(t.user_attrs.get("wall_s", 0.0) for t in finished)),
+    }
+
+
+@contextlib.contextmanager
+def coordinate(requests: Sequence[StudyRequest]) -> Iterator[list]:
+    """Take the lock of every requested study (:class:`~nwnbook.pipeline.storage.
+    StudyLock`) and open its storage; the storages, in order. The locks are released
+    on leaving, however it is left (a lock left by a killed process is taken over by
+    the next coordinator of this host)."""
+    with contextlib.ExitStack() as locks:
+        storages = []
+        for req in requests:
+            storages.append(make_storage(req.storage, req.layout))
+            locks.enter_context(StudyLock(lock_folder(req.storage, req.layout), req.study))
+        yield storages
 
 
 def tune(
@@ -555,8 +668,10 @@ def tune(
     progress: bool = False,
     prune: bool = True,
     ridge_search: str | None = None,
+    dask: str | None = None,
 ) -> dict:
-    """Run (or continue) a study until it holds ``trials`` finished trials.
+    """Run (or continue) a study until it holds ``trials`` finished trials, then choose
+    its best trial (module docstring).
 
     Parameters
     ----------
@@ -568,125 +683,60 @@ def tune(
         ``smoke``, ``quick`` or ``paper`` (:mod:`nwnbook.pipeline.profiles`), or a
         :class:`~nwnbook.pipeline.profiles.Profile` of one's own.
     storage : str, optional
-        Optuna storage URL or journal file; default the profile's journal
+        Optuna database URL or journal file; default the profile's journal
         (:attr:`~nwnbook.pipeline.layout.ResultsLayout.journal`).
     name : str, optional
         Study name; default :func:`study_name`.
     space : str, optional
-        Search space; default the profile's.
+        Search space (:data:`nwnbook.pipeline.spaces.SPACES`); default the profile's.
     workers : int
-        Local processes on the same study (one BLAS thread each), at most the remaining
-        trials and the CPUs (:func:`~nwnbook.pipeline.workers.worker_count`); they die
-        with this process.
+        Local processes (one BLAS thread each), at most the CPUs; 1 runs the trials in
+        this process. The trials do not depend on it.
+    seed : int
+        The study's seed: batch ``b`` is proposed by TPE seeded by (``seed``, ``b``).
     results : path
         Results root holding the default journal (``<results>/<profile>/optuna.journal``).
     progress : bool
-        Optuna's progress bar (of the first local worker's share).
+        A progress bar over the trials.
     prune : bool
-        Median pruning after each tuning realisation once :data:`PRUNE_STARTUP` trials
-        have finished; a pruned trial counts towards ``trials`` (:data:`FINISHED`).
+        Pruning against the earlier batches (:func:`prune_thresholds`); part of the
+        study's record.
     ridge_search : {"tpe", "grid"}, optional
-        How the ridge is searched (:data:`RIDGE_SEARCHES`); default the profile's.
-    seed : int
-        Sampler seed, mixed with the finished trials found, the worker's index and its
-        process identity (:func:`sampler_seed`), so that processes working on one study
-        at the same time (several machines running the same command) never replay each
-        other's proposals; TPE's proposals are therefore not reproducible run to run.
+        How the ridge is searched (:data:`~nwnbook.pipeline.spaces.RIDGE_SEARCHES`);
+        default the profile's.
+    dask : str, optional
+        Run the trials on a Dask cluster instead: a scheduler address
+        (``tcp://host:8786``) or ``"local"`` (:class:`~nwnbook.pipeline.executors.
+        DaskExecutor`).
 
     Returns
     -------
     dict
-        Study name, storage, finished trials, best value and parameters.
+        Study name, storage, finished and pruned trials, the chosen best trial (number,
+        value over all its realisations, tuning value, parameters), the mean selection
+        bias of the re-scored trials, the executor and the costs.
     """
-    import optuna
-    from optuna.trial import TrialState
-
     wall0, cpu0 = time.perf_counter(), cpu_clock()
-    prof = get_profile(profile)
-    layout = ResultsLayout(results, prof.name)
-    space = space or prof.space
-    ridge_search = _check_ridge_search(ridge_search or prof.ridge_search)
-    _space(space, case.method)  # validate before any storage is touched
-    trials = check_int("trials", prof.trials if trials is None else trials, low=1)
-    check_int("workers", workers, low=1)
-    name = name or study_name(case, space, prof, ridge_search)
-    if storage is None:  # workers get the concrete journal path, whatever their cwd
-        storage = str(layout.journal)
-    store = make_storage(storage, layout)
-    study = optuna.create_study(
-        study_name=name, storage=store, direction="maximize", load_if_exists=True
+    req = StudyRequest.of(
+        case,
+        profile,
+        space,
+        ridge_search,
+        seed=seed,
+        prune=prune,
+        trials=trials,
+        name=name,
+        storage=storage,
+        results=results,
     )
-    start = start_params(case, prof, space, ridge_search)
-    recovered = recover_study(study, start)
-    done = len(study.get_trials(deepcopy=False, states=_states()))
-    remaining = max(0, trials - done)
-    workers = worker_count(workers, max(remaining, 1))
-    # Each local worker gets its share of the remaining trials, so the study ends with
-    # exactly `trials` finished trials; a worker that dies leaves its share to a rerun.
-    # The sampler seed is offset by the trials already done, so that a resumed study
-    # does not replay the same proposals.
-    quotas = [remaining // workers + (k < remaining % workers) for k in range(workers)]
-    shares = [
-        _StudyWork(
-            case=case,
-            trials=trials,
-            quota=q,
-            profile=prof,
-            storage=storage,
-            name=name,
-            space=space,
-            sampler_seed=sampler_seed(seed, done, k),
-            start=start,
-            progress=progress and k == 0,
-            prune=prune,
-            results=str(results),
-            ridge_search=ridge_search,
-            verbosity=optuna.logging.get_verbosity(),
-        )
-        for k, q in enumerate(quotas)
-        if q > 0
-    ]
-    exits: list[int] = []
-    if len(shares) == 1:
-        _optimise(shares[0])
-    elif shares:
-        ctx = spawn_context()
-        procs = [ctx.Process(target=_optimise_in_child, args=(w,)) for w in shares]
-        try:
-            for p in procs:
-                p.start()
-            for p in procs:
-                p.join()
-        finally:
-            for p in procs:
-                if p.is_alive():
-                    p.kill()
-                    p.join()
-        exits = [p.exitcode for p in procs]
-    study = optuna.load_study(study_name=name, storage=store)
-    finished = study.get_trials(deepcopy=False, states=_states())
-    if len(finished) < trials:
-        dead = [f"worker {k} exited with code {code}" for k, code in enumerate(exits) if code]
-        raise NwnbookError(
-            f"study {name} holds {len(finished)} of {trials} finished trials"
-            + (f" ({'; '.join(dead)})" if dead else "")
-            + ": rerun the same command to continue (finished trials are kept)"
-        )
-    complete = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
-    best = study.best_trial if complete else None
+    check_int("workers", workers, low=1)
+    with make_executor(workers, dask) as executor, coordinate([req]) as (storage,):
+        driven = drive({"study": study_driver(req, storage)}, executor, progress, "trials")
+    summary = driven.values["study"]
     return {
-        "study": name,
-        "storage": storage,
-        "space": space,
-        "ridge_search": ridge_search,
-        "profile": prof.name,
-        "finished_trials": len(finished),
-        "pruned_trials": len(finished) - len(complete),
-        "best_value": best.value if best else None,
-        "best_params": best.params if best else None,
-        "trials_run_now": remaining,
-        "recovered": recovered,
+        **summary,
+        **executor.describe(),
+        "occupancy": driven.occupancy,
         "wall_s": time.perf_counter() - wall0,
         "cpu_s": cpu_clock() - cpu0,
-        "trial_wall_s_total": float(sum(t.user_attrs.get("wall_s", 0.0) for t in finished)),
     }
