@@ -457,6 +457,7 @@ def build_parser() -> argparse.ArgumentParser:
     """The ``nwnbook`` argument parser."""
     from .model.preconditioners import KINDS
     from .pipeline.beyond import STUDIES
+    from .pipeline.protocol import SOURCES
 
     parser = argparse.ArgumentParser(prog="nwnbook", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -538,9 +539,10 @@ def build_parser() -> argparse.ArgumentParser:
     _case_args(p, required=True)
     p.add_argument(
         "--params",
-        choices=["best", "default", "paper"],
+        choices=SOURCES,
         default="best",
-        help="the study's best trial (default), the project defaults, or the paper's values",
+        help="the study's best trial (default; chosen after re-scoring), the best tuning "
+        "score alone (best-tuning), the project defaults, or the paper's values",
     )
     p.add_argument("--study", help="study name for --params best")
     p.add_argument("--space", help="search space of the study (profile's default)")
@@ -556,7 +558,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--params",
         nargs="+",
-        choices=["best", "default", "paper"],
+        choices=SOURCES,
         default=["best", "default"],
         help="hyperparameter sources to evaluate (default: best default)",
     )

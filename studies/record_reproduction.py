@@ -1,35 +1,43 @@
-"""Write the record of a finished ``nwnbook reproduce`` run (issue 10's reproduction record).
+"""Write the record of a finished ``nwnbook reproduce`` run; optionally prove a second
+run of the same command made the same studies and the same Table 1.
 
-Reads ``<results>/<profile>/``: ``reproduce.json`` (the first call, from an empty results
-folder), both Table 1 files, every evaluation and the Optuna studies, and writes a JSON
-record beside a Markdown copy of the tables. Every path in the record is relative to the
-repository.
+Reads ``<results>/<profile>/``: ``reproduce.json`` (its first call, from an empty results
+folder), Table 1, every evaluation and the Optuna studies, and writes a JSON record
+beside a Markdown summary. With ``--compare OTHER`` (the results root of a second run of
+the same command, e.g. on another executor), the record also holds the comparison:
+Table 1 Markdown byte for byte, and every study's trials (number, parameters, value,
+state), re-scores and chosen trial. ``--choice`` adds what the choice of the best trial
+buys (:func:`nwnbook.pipeline.choice.choice_effects`: evaluates ``best-tuning`` where
+it is missing). Every path in the record is relative to the repository.
 
 Run (after ``nwnbook reproduce --profile paper --results results``)::
 
-    .venv/bin/python studies/record_reproduction.py --profile paper \\
-        --out studies/results/2026-12-16-paper-profile
+    .venv/bin/python studies/record_reproduction.py --profile paper --results results \\
+        --compare results-dask --choice --out studies/results/2026-12-20-paper-profile
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 from pathlib import Path
 
+from nwnbook.pipeline.choice import choice_effects, rescored_trials, selection_bias
 from nwnbook.pipeline.layout import ResultsLayout
 from nwnbook.pipeline.profiles import get_profile
 from nwnbook.pipeline.protocol import load_evaluation
 from nwnbook.pipeline.storage import make_storage
-from nwnbook.pipeline.tuning import chosen_trial, study_name, trial_params
+from nwnbook.pipeline.tuning import chosen_trial, study_name, top_trial, trial_params
 from nwnbook.task.paper import BASELINE_CASES, CASES
 
 REPO = Path(__file__).resolve().parents[1]
 
 
 def relative(path: str | Path) -> str:
-    """``path`` relative to the repository (it must lie inside it)."""
-    return str(Path(path).resolve().relative_to(REPO))
+    """``path`` relative to the repository when it lies inside it, else as it is."""
+    path = Path(path).resolve()
+    return str(path.relative_to(REPO)) if path.is_relative_to(REPO) else str(path)
 
 
 def simulated_steps(config) -> int:
@@ -38,130 +46,208 @@ def simulated_steps(config) -> int:
     return (config.teacher_inputs + config.horizon) * config.substeps
 
 
-def case_record(case, profile, layout: ResultsLayout, storage) -> dict:
+def load_study(case, profile, layout: ResultsLayout):
     import optuna
 
-    study = optuna.load_study(
-        study_name=study_name(case, profile.space, profile, profile.ridge_search),
-        storage=storage,
-    )
+    name = study_name(case, profile.space, profile, profile.ridge_search)
+    return optuna.load_study(study_name=name, storage=make_storage(None, layout))
+
+
+def study_fingerprint(study) -> dict:
+    """What must not depend on how a study was run."""
+    return {
+        "trials": [[t.number, t.params, t.value, t.state.name] for t in study.trials],
+        "rescore": {k: {**v, "wall_s": None} for k, v in study.user_attrs["rescore"].items()},
+        "selection": study.user_attrs["selection"],
+    }
+
+
+def case_record(case, profile, layout: ResultsLayout) -> dict:
+    study = load_study(case, profile, layout)
     states: dict[str, int] = {}
     for t in study.trials:
         states[t.state.name] = states.get(t.state.name, 0) + 1
-    done = [t for t in study.trials if t.datetime_complete and t.datetime_start]
-    trial_wall = [(t.datetime_complete - t.datetime_start).total_seconds() for t in done]
+    wall = [t.user_attrs.get("wall_s", 0.0) for t in study.trials]
     # Each trial ran one run per tuning realisation it reached (a pruned one fewer).
-    trial_steps = [
+    steps = [
         len(t.user_attrs.get("accuracies", []))
         * simulated_steps(profile.configure(case, trial_params(t), horizon=profile.tuning_horizon))
-        for t in done
+        for t in study.trials
     ]
+    best, selection = chosen_trial(study)
+    rescored = rescored_trials(study)
     out = {
         "method": case.method,
         "tau": case.tau,
         "study": study.study_name,
-        "finished_trials": states.get("COMPLETE", 0) + states.get("PRUNED", 0),
         "trial_states": states,
-        "trial_wall_s_total": sum(trial_wall),
-        "trial_simulated_steps_total": sum(trial_steps),
-        "trial_us_per_simulated_step": 1e6 * sum(trial_wall) / max(1, sum(trial_steps)),
-        "best_trial": chosen_trial(study)[0].number,
-        "best_tuning_accuracy": chosen_trial(study)[0].value,
-        "best_params": trial_params(chosen_trial(study)[0]),
+        "trial_wall_s_total": sum(wall),
+        "rescore_wall_s_total": sum(v["wall_s"] for v in study.user_attrs["rescore"].values()),
+        "trial_simulated_steps_total": sum(steps),
+        "trial_us_per_simulated_step": 1e6 * sum(wall) / max(1, sum(steps)),
+        "best_trial": best.number,
+        "best_tuning_accuracy": best.value,
+        "best_accuracy_all_tuning_realisations": selection["value"],
+        "best_params": trial_params(best),
+        "top_tuning_trial": top_trial(study).number,
+        "rescored": [
+            {"trial": r.number, "tuning": r.tuning, "rescore": r.rescore, "chosen": r.chosen}
+            for r in rescored
+        ],
+        "selection_bias": selection_bias(rescored).to_json() if rescored else None,
         "evaluations": {},
     }
     for source in ("best", "default"):
         ev = load_evaluation(case, profile.name, source, results=layout.root)
-        steps = sum(simulated_steps(r.config) for r in ev.records)
-        wall = sum(r.wall_s for r in ev.records)
+        run_steps = sum(simulated_steps(r.config) for r in ev.records)
+        run_wall = sum(r.wall_s for r in ev.records)
         out["evaluations"][source] = {
             "file": relative(layout.evaluation(ev.name)),
             "eval_seeds": ev.seeds,
             "params": ev.params,
             "summary": {k: v.to_json() for k, v in ev.summary.stats.items()},
             "diverged": ev.summary.diverged,
-            "run_wall_s_total": wall,
-            "simulated_steps_total": steps,
-            "us_per_simulated_step": 1e6 * wall / steps,
+            "run_wall_s_total": run_wall,
+            "simulated_steps_total": run_steps,
+            "us_per_simulated_step": 1e6 * run_wall / run_steps,
         }
     return out
+
+
+def run_record(layout: ResultsLayout) -> dict:
+    """The first ``reproduce`` call of a results folder: wall, CPU, executor, occupancy."""
+    first = json.loads(layout.reproduce_log.read_text())["history"][0]["provenance"]
+    keys = ("wall_s", "cpu_s", "executor", "slots", "address", "task_s", "tasks", "occupancy")
+    return {
+        "results": relative(layout.base),
+        "command": first["command"],
+        **{k: first[k] for k in keys if k in first},
+        "git_commit": first["git_commit"],
+        "date": first["date"],
+    }
+
+
+def compare(profile, a: ResultsLayout, b: ResultsLayout, cases) -> dict:
+    """Table 1 Markdown byte for byte, and every study's fingerprint, of two runs."""
+    md = [(x.base / "table1.md").read_bytes() for x in (a, b)]
+    studies = {}
+    for case in cases:
+        prints = [study_fingerprint(load_study(case, profile, x)) for x in (a, b)]
+        studies[case.slug] = prints[0] == prints[1]
+    return {
+        "other": run_record(b),
+        "table1_md_sha256": [hashlib.sha256(m).hexdigest() for m in md],
+        "table1_md_identical": md[0] == md[1],
+        "studies_identical": studies,
+    }
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--profile", default="paper")
     ap.add_argument("--results", default="results")
+    ap.add_argument("--compare", help="results root of a second run of the same command")
+    ap.add_argument("--choice", action="store_true", help="also record choice_effects")
     ap.add_argument("--out", required=True, help="output path without suffix")
     args = ap.parse_args()
     profile = get_profile(args.profile)
     layout = ResultsLayout(Path(args.results), profile.name)
-    log = json.loads(layout.reproduce_log.read_text())
-    first = log["history"][0]
-    storage = make_storage(None, layout)
+    cases = CASES + BASELINE_CASES
     record = {
         "what": f"nwnbook reproduce --profile {profile.name}, from an empty results folder",
         "profile": {
             "name": profile.name,
             "trials": profile.trials,
+            "tuning_batch": profile.tuning_batch,
             "tuning_seeds": list(profile.tuning_seeds),
+            "rescore_top": profile.rescore_top,
+            "rescore_seeds": list(profile.rescore_seeds),
             "n_eval_seeds": profile.n_eval_seeds,
             "n_nodes": profile.n_nodes,
             "space": profile.space,
-            "ridge_search": first["provenance"]["parameters"].get("ridge_search"),
+            "ridge_search": profile.ridge_search,
         },
-        "total_wall_s": first["provenance"]["wall_s"],
-        "total_cpu_s": first["provenance"]["cpu_s"],
-        "workers": first["provenance"]["parameters"].get("workers"),
-        "steps": first["steps"],
-        "provenance": {k: v for k, v in first["provenance"].items() if k != "command"},
-        "command": f"nwnbook reproduce --profile {profile.name} --results results",
-        "table1": {
-            "markdown": relative(layout.table1.with_suffix(".md")),
-            "json": relative(layout.table1.with_suffix(".json")),
-        },
-        "cases": [case_record(c, profile, layout, storage) for c in CASES + BASELINE_CASES],
+        "run": run_record(layout),
+        "table1": relative(layout.base / "table1.md"),
+        "cases": [case_record(c, profile, layout) for c in cases],
     }
+    if args.compare:
+        other = ResultsLayout(Path(args.compare), profile.name)
+        record["comparison"] = compare(profile, layout, other, cases)
+    if args.choice:
+        effects = choice_effects(profile, layout, CASES, progress=True)
+        record["choice_effects"] = {
+            c.slug: {src: stat.to_json() for src, stat in e.items()} for c, e in effects.items()
+        }
     out = Path(args.out)
-    text = json.dumps(record, indent=2).replace(str(REPO) + "/", "")
-    out.with_suffix(".json").write_text(text + "\n")
+    out.with_suffix(".json").write_text(json.dumps(record, indent=2) + "\n")
     out.with_suffix(".md").write_text(markdown(record, layout))
     print(f"wrote {out.with_suffix('.json')} and .md")
 
 
+def _run_line(run: dict) -> str:
+    occupancy = f", workers {100 * run['occupancy']:.1f} % busy" if "occupancy" in run else ""
+    return (
+        f"`{run['command']}`: {run['wall_s'] / 60:.1f} min wall, {run['cpu_s'] / 60:.1f} min "
+        f"CPU on {run.get('slots')} slots ({run.get('executor')}){occupancy} (commit "
+        f"{run['git_commit'][:7]}, {run['date']})"
+    )
+
+
 def markdown(record: dict, layout: ResultsLayout) -> str:
-    """The record as Markdown: total time, time per step of the protocol, both tables."""
-    lines = [
-        f"# {record['what']}",
-        "",
-        f"Total wall {record['total_wall_s'] / 60:.1f} min, CPU {record['total_cpu_s'] / 60:.1f}"
-        f" min, {record['workers']} workers (commit {record['provenance']['git_commit'][:7]},"
-        f" {record['provenance']['date']}). JSON record beside this file.",
-        "",
-        "| step | wall (min) | finished trials | best tuning accuracy |",
-        "|---|---|---|---|",
-    ]
-    for s in record["steps"]:
-        trials = s.get("finished_trials", "")
-        best = s.get("best_tuning_accuracy")
-        lines.append(
-            f"| {s['step']} | {s['wall_s'] / 60:.1f} | {trials} | "
-            f"{'' if best is None else f'{best:.4f}'} |"
-        )
+    """The record as Markdown: the runs, the studies, the choice, Table 1."""
+    lines = [f"# {record['what']}", "", f"- {_run_line(record['run'])}"]
+    comparison = record.get("comparison")
+    if comparison:
+        same = comparison["table1_md_identical"]
+        studies = comparison["studies_identical"]
+        lines += [
+            f"- {_run_line(comparison['other'])}",
+            "",
+            f"Table 1 Markdown of the two runs: {'byte-identical' if same else 'DIFFERENT'} "
+            f"(SHA-256 {comparison['table1_md_sha256'][0][:16]}…"
+            f"{'' if same else ' vs ' + comparison['table1_md_sha256'][1][:16] + '…'}); "
+            f"studies identical (trials, re-scores, choice): {sum(studies.values())} of "
+            f"{len(studies)}.",
+        ]
     lines += [
         "",
-        "| case | simulated steps in the study's trials | µs per step (trials) "
-        "| µs per step (evaluation runs, best) | best parameters |",
-        "|---|---|---|---|---|",
+        "JSON record beside this file.",
+        "",
+        "| case | trials (completed / pruned) | trial time (min) | re-scoring (min) "
+        "| chosen trial | tuning | all tuning realisations | top tuning trial "
+        "| selection bias (tuning − re-score) |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for c in record["cases"]:
-        ev = c["evaluations"]["best"]
-        params = ", ".join(f"{k} = {v:.4g}" for k, v in c["best_params"].items())
+        s = c["trial_states"]
+        bias = c["selection_bias"]
+        bias = "" if bias is None else f"{bias['mean']:.4f} ± {bias['sd']:.4f}"
         lines.append(
-            f"| {c['method']} τ = {c['tau']} | {c['trial_simulated_steps_total']:,} "
-            f"| {c['trial_us_per_simulated_step']:.0f} | {ev['us_per_simulated_step']:.0f} "
-            f"| {params} |"
+            f"| {c['method']} τ = {c['tau']} | {s.get('COMPLETE', 0)} / {s.get('PRUNED', 0)} "
+            f"| {c['trial_wall_s_total'] / 60:.1f} | {c['rescore_wall_s_total'] / 60:.1f} "
+            f"| {c['best_trial']} | {c['best_tuning_accuracy']:.4f} "
+            f"| {c['best_accuracy_all_tuning_realisations']:.4f} | {c['top_tuning_trial']} "
+            f"| {bias} |"
         )
-    table = (layout.base / "table1.md").read_text().replace(str(REPO) + "/", "")
+    effects = record.get("choice_effects")
+    if effects:
+        lines += [
+            "",
+            "Tuned minus defaults, accuracy over T = 100 on the evaluation realisations, "
+            "paired run by run (mean ± s.d., standard error):",
+            "",
+            "| case | best tuning score − defaults | re-scored choice − defaults |",
+            "|---|---|---|",
+        ]
+        for slug, e in effects.items():
+            cells = [
+                f"{e[src]['mean']:.4f} ± {e[src]['sd']:.4f} "
+                f"(s.e. {e[src]['sd'] / e[src]['n'] ** 0.5:.4f})"
+                for src in ("best-tuning", "best")
+            ]
+            lines.append(f"| {slug} | {cells[0]} | {cells[1]} |")
+    table = (layout.base / "table1.md").read_text()
     return "\n".join(lines) + "\n\n" + table.replace("# Table 1", "## Table 1", 1)
 
 

@@ -133,7 +133,8 @@ def _tuned(cases: dict, results, workers, progress, dask=None, seed=0) -> dict:
     order = sorted(requests, key=lambda k: METHOD_COST.get(requests[k].case.method, 2))
     with make_executor(workers, dask) as ex:
         jobs = run_jobs([requests[k] for k in order], [], ex, progress, desc="studies")
-    found = dict(zip(order, zip(jobs.best, jobs.studies, strict=True), strict=True))
+    best = [evaluations[0] for evaluations in jobs.tuned]
+    found = dict(zip(order, zip(best, jobs.studies, strict=True), strict=True))
     return {key: Tuned(*found[key]) for key in cases}
 
 

@@ -7,18 +7,18 @@ function and one argument; it runs with one BLAS thread. What a task returns dep
 only on its argument, never on the executor, so the choice of executor changes the
 wall time and nothing else.
 
-=================  ==================================================================
-executor           use
-=================  ==================================================================
-``InlineExecutor`` one worker: each task runs in this process, when it is waited for
-``ProcessExecutor`` local processes (``spawn``), killed with this process; a process
-                   that dies raises :class:`WorkerLost`
-``DaskExecutor``   a ``dask.distributed`` cluster: a scheduler address
-                   (``tcp://host:8786``) or ``"local"`` (a ``LocalCluster`` of
-                   one-thread worker processes on this machine); a task whose
-                   worker dies is retried by Dask on another one, and raises
-                   :class:`WorkerLost` after Dask's allowed failures
-=================  ==================================================================
+===================  ================================================================
+executor             use
+===================  ================================================================
+``InlineExecutor``   one worker: each task runs in this process, when it is waited for
+``ProcessExecutor``  local processes (``spawn``), killed with this process; a process
+                     that dies raises :class:`WorkerLost`
+``DaskExecutor``     a ``dask.distributed`` cluster: a scheduler address
+                     (``tcp://host:8786``) or ``"local"`` (a ``LocalCluster`` of
+                     one-thread worker processes on this machine); a task whose worker
+                     dies is retried by Dask on another one, and raises
+                     :class:`WorkerLost` after Dask's allowed failures
+===================  ================================================================
 
 :func:`make_executor` picks one from the command line's ``--workers`` and ``--dask``.
 
@@ -145,8 +145,8 @@ class _Deferred:
 
 
 class InlineExecutor(Executor):
-    """One slot: each task runs in this process when :meth:`wait_any` reaches it, in
-    the order the tasks were submitted."""
+    """One slot: each task runs in this process when ``wait_any`` reaches it, in the
+    order the tasks were submitted."""
 
     name = "inline"
     slots = 1
@@ -157,7 +157,7 @@ class InlineExecutor(Executor):
     def close(self, abort: bool = False) -> None:
         self._order.clear()
 
-    def submit(self, fn: Callable, arg: Any, key: str) -> _Deferred:
+    def submit(self, fn: Callable, arg: Any, key: str):
         task = _Deferred(fn, arg)
         self._order.append(task)
         return task

@@ -64,11 +64,11 @@ class Profile:
     n_nodes, n_inputs : int
         Network size (the paper: 500, 25).
     space : str
-        Default search space (:data:`nwnbook.pipeline.tuning.SPACES`).
+        Default search space (:data:`nwnbook.pipeline.spaces.SPACES`).
     max_t_train : int or None
         Cap on the training length (smoke runs only).
     ridge_search : {"tpe", "grid"}
-        How studies search the ridge ``lambda`` (:data:`nwnbook.pipeline.tuning.RIDGE_SEARCHES`).
+        How studies search the ridge ``lambda`` (:data:`nwnbook.pipeline.spaces.RIDGE_SEARCHES`).
     window_draw : {"seeded", "fixed"}
         Where runs lie on the series (:data:`nwnbook.task.windows.WINDOW_DRAWS`): a seeded
         offset per realisation, or the paper's one window for all.

@@ -16,7 +16,8 @@ into ``<results>/<profile>/``
 holding its trials is not rerun, and an evaluation whose file holds the same run
 configurations is read back instead of recomputed (:func:`run_cached`).
 
-Hyperparameter sources (:data:`SOURCES`): ``best`` (the study's best trial), ``default``
+Hyperparameter sources (:data:`SOURCES`): ``best`` (the study's best trial after
+re-scoring), ``best-tuning`` (the best tuning score alone), ``default``
 (:data:`nwnbook.task.paper.DEFAULTS`, chosen by hand on exploration seeds) and
 ``paper`` (:data:`nwnbook.task.paper.PAPER_PRESETS`, section 2.5).
 """
@@ -57,8 +58,12 @@ __all__ = [
     "run_cached",
 ]
 
-SOURCES = ("best", "default", "paper")
-"""Where evaluated hyperparameters come from: the study's best trial, the defaults, the paper."""
+SOURCES = ("best", "best-tuning", "default", "paper")
+"""Where evaluated hyperparameters come from: the study's best trial (chosen after
+re-scoring), the trial with the best tuning score alone (the choice without
+re-scoring), the defaults, the paper."""
+TUNED_SOURCES = ("best", "best-tuning")
+"""The sources that need a study."""
 
 
 def resolve_params(
@@ -80,16 +85,17 @@ def resolve_params(
     base : str
         ``"default"`` or ``"paper"`` (:func:`nwnbook.task.paper.preset`).
     origin : dict
-        ``source`` and, for ``best``, the study, storage, trial count and best value.
+        ``source`` and, for a tuned source, the study, storage, trial count, the trial
+        and its scores.
     """
     if source in ("default", "paper"):
         return {}, source, {"source": source}
-    if source != "best":
+    if source not in TUNED_SOURCES:
         raise NwnbookError(f"source must be one of {', '.join(SOURCES)}; got {source!r}")
     import optuna
 
     from .storage import make_storage
-    from .tuning import chosen_trial, study_name, trial_params
+    from .tuning import chosen_trial, study_name, top_trial, trial_params
 
     prof = get_profile(profile)
     layout = ResultsLayout(results, prof.name)
@@ -104,9 +110,11 @@ def resolve_params(
             f"--profile {prof.name}` first, or evaluate --params default"
         ) from None
     best, selection = chosen_trial(st)
+    if source == "best-tuning":
+        best = top_trial(st)
     params = trial_params(best)
     origin = {
-        "source": "best",
+        "source": source,
         "ridge_search": ridge_search,
         "study": name,
         "storage": storage,
@@ -381,26 +389,38 @@ def evaluate(
     return run_cached([plan], layout, workers, progress, force, dask=dask)[0]
 
 
-def tuned_driver(req: StudyRequest, storage) -> Generator[Stage, list, tuple[dict, Evaluation]]:
-    """A study (:func:`nwnbook.pipeline.tuning.study_driver`), then the evaluation of its
-    chosen trial; the study's summary and the evaluation."""
+def tuned_driver(
+    req: StudyRequest, storage, sources: Sequence[str] = ("best",)
+) -> Generator[Stage, list, tuple[dict, list[Evaluation]]]:
+    """A study (:func:`nwnbook.pipeline.tuning.study_driver`), then the evaluations of
+    its trials named by ``sources`` (:data:`TUNED_SOURCES`); the study's summary and the
+    evaluations, in the order of ``sources``."""
     summary = yield from study_driver(req, storage)
-    plan = evaluation_plan(
-        req.case, req.profile, "best", req.storage, req.name, req.space, req.results,
-        req.ridge_search,
-    )
-    (evaluation,) = yield from evaluation_driver([plan], req.layout)
-    return summary, evaluation
+    plans = [
+        evaluation_plan(
+            req.case,
+            req.profile,
+            src,
+            req.storage,
+            req.name,
+            req.space,
+            req.results,
+            req.ridge_search,
+        )
+        for src in sources
+    ]
+    evaluations = yield from evaluation_driver(plans, req.layout)
+    return summary, evaluations
 
 
 @dataclass(frozen=True)
 class Jobs:
-    """What :func:`run_jobs` did: each study's summary and its best trial's evaluation
+    """What :func:`run_jobs` did: each study's summary and the evaluations of its trials
     (in the order of the requests), each group's evaluations, and the
     :class:`~nwnbook.pipeline.coordinator.Driven` record (wall time, occupancy)."""
 
     studies: list[dict]
-    best: list[Evaluation]
+    tuned: list[list[Evaluation]]
     groups: list[list[Evaluation]]
     driven: Driven
 
@@ -411,17 +431,20 @@ def run_jobs(
     executor: Executor,
     progress: bool = False,
     desc: str = "tasks",
+    sources: Sequence[Sequence[str]] | None = None,
 ) -> Jobs:
-    """Studies, each followed by the evaluation of its best trial, and groups of
-    evaluations that need no study, all at once through one executor.
+    """Studies, each followed by the evaluations of its trials named by its
+    ``sources`` (default ``best`` only), and groups of evaluations that need no study,
+    all at once through one executor.
 
     The studies' chains go first (their stages wait on each other), the evaluation
     groups fill the workers in between (:func:`nwnbook.pipeline.coordinator.drive`).
     """
     with coordinate(requests) as storages:
+        sources = sources or [("best",)] * len(requests)
         drivers: dict = {
-            ("study", k): tuned_driver(req, st)
-            for k, (req, st) in enumerate(zip(requests, storages, strict=True))
+            ("study", k): tuned_driver(req, st, src)
+            for k, (req, st, src) in enumerate(zip(requests, storages, sources, strict=True))
         }
         for k, (layout, plans) in enumerate(groups):
             drivers[("group", k)] = evaluation_driver(plans, layout)
@@ -429,7 +452,7 @@ def run_jobs(
     tuned = [driven.values[("study", k)] for k in range(len(requests))]
     return Jobs(
         studies=[t[0] for t in tuned],
-        best=[t[1] for t in tuned],
+        tuned=[t[1] for t in tuned],
         groups=[driven.values[("group", k)] for k in range(len(groups))],
         driven=driven,
     )
@@ -495,7 +518,8 @@ def reproduce(
         Optuna storage (database URL or journal file) of the studies (default the
         profile's journal).
     sources : tuple of str
-        Hyperparameters to evaluate (:data:`SOURCES`); ``best`` comes from the studies.
+        Hyperparameters to evaluate (:data:`SOURCES`); the tuned ones come from the
+        studies.
     ridge_search : {"tpe", "grid"}, optional
         How the studies search the ridge (:data:`nwnbook.pipeline.spaces.RIDGE_SEARCHES`);
         default the profile's.
@@ -531,7 +555,8 @@ def reproduce(
             f"{cases[0].series.label} has best and default"
         )
     tuned = sorted(
-        (c for c in cases if "best" in own[c]), key=lambda c: METHOD_COST.get(c.method, 2)
+        (c for c in cases if set(own[c]) & set(TUNED_SOURCES)),
+        key=lambda c: METHOD_COST.get(c.method, 2),
     )
     requests = [
         StudyRequest.of(
@@ -543,12 +568,17 @@ def reproduce(
         evaluation_plan(c, prof, src, storage, results=results, ridge_search=ridge_search)
         for c in cases
         for src in own[c]
-        if src != "best"
+        if src not in TUNED_SOURCES
     ]
+    asked = [[src for src in own[c] if src in TUNED_SOURCES] for c in tuned]
     with make_executor(workers, dask) as ex:
-        jobs = run_jobs(requests, [(layout, fixed)], ex, progress, desc="reproduce")
+        jobs = run_jobs(requests, [(layout, fixed)], ex, progress, "reproduce", asked)
         executor = ex.describe()
-    found = {(r.case, "best"): ev for r, ev in zip(requests, jobs.best, strict=True)}
+    found = {
+        (r.case, src): ev
+        for r, srcs, evs in zip(requests, asked, jobs.tuned, strict=True)
+        for src, ev in zip(srcs, evs, strict=True)
+    }
     found.update({(p.case, p.source): ev for p, ev in zip(fixed, jobs.groups[0], strict=True)})
     studies = {r.case: st for r, st in zip(requests, jobs.studies, strict=True)}
     evaluations: list[Evaluation] = []

@@ -9,11 +9,11 @@ of the worker count, the executor, the host, a process id or the clock.
 batches of ``profile.tuning_batch``: batch ``b`` holds trial numbers ``bB ... bB + B -
 1``. Its proposals come from a TPE sampler (constant liar) seeded by (``seed``, ``b``)
 that sees exactly the finished trials of the earlier batches (:func:`propose`); trial 0
-is the project defaults clipped into the space (:func:`~nwnbook.pipeline.spaces.
-start_params`). The batch's trials are written to the storage as ``RUNNING`` before any
-runs, evaluated in parallel by any executor (:mod:`nwnbook.pipeline.executors`), and
-each is told as soon as it finishes; the next batch is asked only when all of them
-are told.
+is the project defaults clipped into the space
+(:func:`~nwnbook.pipeline.spaces.start_params`). The batch's trials are written to the
+storage as ``RUNNING`` before any runs, evaluated in parallel by any executor
+(:mod:`nwnbook.pipeline.executors`), and each is told as soon as it finishes; the next
+batch is asked only when all of them are told.
 
 **Objective** (:func:`score_params`). The mean closed-loop accuracy over the score
 window (T = 100) on the profile's tuning realisations (seeds 0, 1, 2, each on its own
@@ -89,6 +89,7 @@ __all__ = [
     "score_params",
     "study_driver",
     "study_name",
+    "top_trial",
     "trial_params",
     "tune",
 ]
@@ -477,6 +478,17 @@ def _same(held: dict, proposed: dict) -> bool:
     return held.keys() == proposed.keys() and all(held[k] == proposed[k] for k in held)
 
 
+def top_trial(study):
+    """The completed trial with the best tuning score (ties: the lower number): the
+    choice of a study without re-scoring."""
+    from optuna.trial import TrialState
+
+    complete = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    if not complete:
+        raise NwnbookError(f"study {study.study_name!r} has no completed trial yet")
+    return max(complete, key=lambda t: (t.value, -t.number))
+
+
 def chosen_trial(study):
     """The study's best trial after re-scoring (:func:`rescore_choice`) and its record
     ``selection``; the best tuning score when the study has no re-scoring.
@@ -590,7 +602,7 @@ def _rescore(req: StudyRequest, study) -> Generator[Stage, list, None]:
             ]
         )
     else:  # no re-scoring: the best tuning score
-        best = top[0] if top else max(complete, key=lambda t: (t.value, -t.number))
+        best = top_trial(study)
         chosen = {"number": best.number, "value": best.value}
     bias = [
         done[str(t.number)]["tuning_value"] - done[str(t.number)]["value"]
@@ -643,10 +655,10 @@ def _summary(req: StudyRequest, study, ran: int) -> dict:
 
 @contextlib.contextmanager
 def coordinate(requests: Sequence[StudyRequest]) -> Iterator[list]:
-    """Take the lock of every requested study (:class:`~nwnbook.pipeline.storage.
-    StudyLock`) and open its storage; the storages, in order. The locks are released
-    on leaving, however it is left (a lock left by a killed process is taken over by
-    the next coordinator of this host)."""
+    """Take the lock of every requested study
+    (:class:`~nwnbook.pipeline.storage.StudyLock`) and open its storage; the storages,
+    in order. The locks are released on leaving, however it is left (a lock left by a
+    killed process is taken over by the next coordinator of this host)."""
     with contextlib.ExitStack() as locks:
         storages = []
         for req in requests:
@@ -706,8 +718,8 @@ def tune(
         default the profile's.
     dask : str, optional
         Run the trials on a Dask cluster instead: a scheduler address
-        (``tcp://host:8786``) or ``"local"`` (:class:`~nwnbook.pipeline.executors.
-        DaskExecutor`).
+        (``tcp://host:8786``) or ``"local"``
+        (:class:`~nwnbook.pipeline.executors.DaskExecutor`).
 
     Returns
     -------

@@ -40,7 +40,7 @@ from .prediction import (
 from .sizes import accuracy_against_readout, accuracy_against_size
 from .speed import speed_against_size
 from .systems import accuracy_by_system
-from .tuning import hyperparameter_slices, optimisation_history
+from .tuning import hyperparameter_slices, optimisation_history, rescore_scatter
 
 __all__ = [
     "accuracy_against_readout",
@@ -60,6 +60,7 @@ __all__ = [
     "optimisation_history",
     "paper_comparison",
     "phase_portraits",
+    "rescore_scatter",
     "spectra",
     "speed_against_size",
     "training_and_autonomy",

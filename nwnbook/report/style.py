@@ -35,6 +35,7 @@ __all__ = [
     "glue_budget",
     "glue_figure",
     "study_budget_text",
+    "tuning_text",
 ]
 
 LABEL = METHOD_LABEL
@@ -92,9 +93,29 @@ def budget_text(profile: Profile, tuned: bool = True) -> str:
         )
     return (
         f"the {profile.name} profile: {profile.trials} Optuna trials per case on "
-        f"{profile.n_tuning_seeds} tuning realisations, then {profile.n_eval_seeds} fresh "
-        f"evaluation realisations of {profile.n_nodes}-node networks"
+        f"{profile.n_tuning_seeds} tuning realisations ({tuning_text(profile)}), then "
+        f"{profile.n_eval_seeds} fresh evaluation realisations of {profile.n_nodes}-node "
+        "networks"
     )
+
+
+def tuning_text(profile: Profile, seed: int = 0) -> str:
+    """How a study of ``profile`` (seeded ``seed``, the commands' default) asks and
+    chooses its trials, in words.
+
+    Examples
+    --------
+    >>> from nwnbook.pipeline.profiles import get_profile
+    >>> tuning_text(get_profile("paper"))
+    'batches of 8, seed 0; the top 5 re-scored on 3 more realisations'
+    """
+    text = f"batches of {profile.tuning_batch}, seed {seed}"
+    if profile.rescore_top:
+        text += (
+            f"; the top {profile.rescore_top} re-scored on {profile.n_rescore_seeds} more "
+            f"realisation{'s' if profile.n_rescore_seeds > 1 else ''}"
+        )
+    return text
 
 
 def study_budget_text(profile: Profile) -> str:
@@ -111,8 +132,8 @@ def study_budget_text(profile: Profile) -> str:
     return (
         f"the study budget of the {profile.name} profile: {p.trials} Optuna trials per "
         f"study ({space}; the ridge λ searched exactly inside each trial, by TPE for VN) "
-        f"on {p.n_tuning_seeds} tuning realisations, then {p.n_eval_seeds} fresh "
-        "evaluation realisations"
+        f"on {p.n_tuning_seeds} tuning realisations ({tuning_text(p)}), then "
+        f"{p.n_eval_seeds} fresh evaluation realisations"
     )
 
 

@@ -6,6 +6,7 @@ function                       draws                                   chapter
 =============================  ======================================  =======
 :func:`optimisation_history`   tuning accuracy of every trial          5
 :func:`hyperparameter_slices`  tuning accuracy against each parameter  5
+:func:`rescore_scatter`        re-score against tuning score           5
 =============================  ======================================  =======
 """
 
@@ -21,7 +22,7 @@ from ..pipeline.tuning import trial_params
 from ..task import Case
 from .style import LABEL, case_label
 
-__all__ = ["hyperparameter_slices", "optimisation_history"]
+__all__ = ["hyperparameter_slices", "optimisation_history", "rescore_scatter"]
 
 
 def optimisation_history(completed: Mapping[Case, Sequence]) -> Figure:
@@ -71,7 +72,7 @@ def hyperparameter_slices(completed: Mapping[Case, Sequence], dims: Sequence) ->
     ----------
     completed : mapping of Case to sequence of optuna.trial.FrozenTrial
         The completed trials of each case's study, all of one method.
-    dims : sequence of nwnbook.pipeline.tuning.Dimension
+    dims : sequence of nwnbook.pipeline.spaces.Dimension
         The method's search space (one column each, over its full range).
 
     Returns
@@ -104,4 +105,48 @@ def hyperparameter_slices(completed: Mapping[Case, Sequence], dims: Sequence) ->
         f"{LABEL[method]}: tuning accuracy against each hyperparameter (colour: trial number)",
         fontsize=10,
     )
+    return fig
+
+
+def rescore_scatter(rescored: Mapping[Case, Sequence]) -> Figure:
+    """Each re-scored trial's re-score against its tuning score, one colour a study.
+
+    Parameters
+    ----------
+    rescored : mapping of Case to sequence of nwnbook.pipeline.choice.Rescored
+        The re-scored trials of each case's study.
+
+    Returns
+    -------
+    Figure
+        One axes: the diagonal (re-score = tuning score; points below it were
+        flattered by their tuning realisations), the chosen trial of each study ringed.
+    """
+    fig, ax = plt.subplots(figsize=(4.6, 4.2), constrained_layout=True)
+    values = [v for trials in rescored.values() for r in trials for v in (r.tuning, r.rescore)]
+    low, high = (min(values), max(values)) if values else (0.0, 1.0)
+    pad = 0.05 * (high - low or 1.0)
+    ax.plot([low - pad, high + pad], [low - pad, high + pad], color="0.6", lw=1)
+    for k, (case, trials) in enumerate(rescored.items()):
+        colour = f"C{k}"
+        ax.scatter(
+            [r.tuning for r in trials],
+            [r.rescore for r in trials],
+            s=18,
+            color=colour,
+            label=case_label(case),
+        )
+        chosen = [r for r in trials if r.chosen]
+        ax.scatter(
+            [r.tuning for r in chosen],
+            [r.rescore for r in chosen],
+            s=90,
+            facecolor="none",
+            edgecolor=colour,
+        )
+    ax.set(
+        xlabel="tuning score (objective's realisations)",
+        ylabel="re-score (further tuning realisations)",
+    )
+    ax.legend(fontsize=7, loc="upper left")
     return fig
