@@ -30,14 +30,14 @@ def _fail(x: int) -> None:
     raise RuntimeError(f"task {x} failed")
 
 
-def _chain(n: int, log: list):
+def _chain(n: int, log: list, tag: str = "sq"):
     """Two stages: squares, then the squares of their sum; logs each value on arrival."""
 
     def seen(i, value, seconds):
         log.append((i, value))
 
-    first = yield Stage([Task(_square, k, f"sq-{k}") for k in range(n)], on_result=seen)
-    second = yield Stage([Task(_square, sum(first), "sum")])
+    first = yield Stage([Task(_square, k, f"{tag}-{k}") for k in range(n)], on_result=seen)
+    second = yield Stage([Task(_square, sum(first), f"{tag}-sum")])
     return first, second
 
 
@@ -60,6 +60,7 @@ def test_a_dask_cluster_gives_the_same_values():
 
 def test_the_earliest_driver_is_served_first_and_no_more_than_the_slots_are_handed_over():
     order: list = []
+    done: list = []
 
     class Recording(InlineExecutor):
         def submit(self, fn, arg, key):
@@ -72,9 +73,9 @@ def test_the_earliest_driver_is_served_first_and_no_more_than_the_slots_are_hand
             done.extend(out)
             return out
 
-    done: list = []
-    drive({"late": _chain(2, []), "early": _chain(2, [])}, Recording())
-    assert order[:2] == ["sq-0", "sq-1"] and order.count("sum") == 2
+    drive({"first": _chain(2, [], "a"), "second": _chain(2, [], "b")}, Recording())
+    # the first driver's later stage goes before the second driver's first one
+    assert order == ["a-0", "a-1", "a-sum", "b-0", "b-1", "b-sum"]
 
 
 def _one(fn):

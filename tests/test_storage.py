@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import os
 import subprocess
 import sys
@@ -76,21 +75,24 @@ def test_a_study_lock_names_its_holder_and_is_released(tmp_path):
         assert lock.path.parent == folder and "/" not in lock.path.name
         with pytest.raises(NwnbookError, match=rf"study a/b is being run by .* pid {os.getpid()}"):
             StudyLock(folder, "a/b").acquire()
-    assert not lock.path.exists()
-    assert StudyLock(folder, "a/b").acquire().holder()["pid"] == os.getpid()
+    with StudyLock(folder, "a/b") as again:  # released: free for the next coordinator
+        assert again.holder()["pid"] == os.getpid()
 
 
-def test_a_lock_of_another_host_is_never_taken_over(tmp_path):
+def test_a_lock_file_whose_holder_is_gone_is_free_whatever_it_holds(tmp_path):
     lock = StudyLock(tmp_path, "s")
-    lock.path.write_text(json.dumps({"host": "elsewhere", "pid": 1, "since": "2026-12-01"}))
-    with pytest.raises(NwnbookError, match=rf"host elsewhere.*remove {lock.path}"):
-        lock.acquire()
+    lock.path.write_text('{"host": "elsewhere", "pi')  # a record cut off by a crash
+    with lock:
+        assert lock.holder()["pid"] == os.getpid()
 
 
-def test_a_lock_file_cut_off_by_a_crash_is_taken_over(tmp_path):
-    lock = StudyLock(tmp_path, "s")
-    lock.path.write_text('{"host": "x", "pi')
-    assert lock.acquire().holder()["pid"] == os.getpid()
+def test_a_torn_line_is_cut_before_the_next_append_of_a_live_writer(tmp_path):
+    layout = _journal_with_trials(tmp_path, 2)
+    study = optuna.load_study(study_name="s", storage=make_storage(None, layout))
+    with open(layout.journal, "ab") as f:  # another writer died mid-line
+        f.write(b'{"op_code": 5, "wor')
+    study.optimize(lambda t: t.suggest_float("x", 0, 1), n_trials=1)
+    assert len(optuna.load_study(study_name="s", storage=make_storage(None, layout)).trials) == 3
 
 
 def test_locks_of_a_database_storage_live_in_the_results_folder(tmp_path):

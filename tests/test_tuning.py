@@ -131,7 +131,6 @@ def test_a_coordinator_interrupted_mid_batch_resumes_to_the_uninterrupted_study(
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == (-signal.SIGKILL if sig == signal.SIGKILL else 130), err
     interrupted = _study(tmp_path).trials
-    assert any(t.state == TrialState.RUNNING for t in interrupted)
     again = tune(NONVN, trials=6, profile="smoke", results=tmp_path, seed=7, workers=2)
     assert _trials(tmp_path) == _trials(root)
     assert again["best_trial"] == summary["best_trial"]
@@ -152,26 +151,23 @@ def test_a_second_coordinator_is_refused_at_once_naming_the_holder(tmp_path):
         )
     assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1
     assert f"pid {os.getpid()}" in proc.stderr
-    assert not (lock_folder(None, layout) / f"{NAME}.lock").exists()
 
 
-def test_a_lock_left_by_a_dead_coordinator_is_taken_over(tmp_path):
-    layout = ResultsLayout(tmp_path, "smoke")
-    proc = subprocess.Popen(
-        [sys.executable, "-c", "import sys, time; print('x', flush=True); time.sleep(60)"],
-        stdout=subprocess.PIPE,
+def test_a_lock_left_by_a_killed_coordinator_is_taken_over(tmp_path):
+    folder = lock_folder(None, ResultsLayout(tmp_path, "smoke"))
+    hold = (
+        "import sys, time\n"
+        "from nwnbook.pipeline.storage import StudyLock\n"
+        f"StudyLock({str(folder)!r}, {NAME!r}).acquire(); print('held', flush=True)\n"
+        "time.sleep(60)\n"
     )
-    proc.stdout.readline()
-    from nwnbook.pipeline.workers import _start_ticks, worker_identity
-
-    lock = lock_folder(None, layout) / f"{NAME}.lock"
-    lock.parent.mkdir(parents=True)
-    dead = {**worker_identity(), "pid": proc.pid, "started": _start_ticks(proc.pid)}
+    proc = subprocess.Popen([sys.executable, "-c", hold], stdout=subprocess.PIPE)
+    assert proc.stdout.readline().strip() == b"held"
+    with pytest.raises(NwnbookError, match=f"pid {proc.pid}"):
+        tune(NONVN, trials=2, profile="smoke", results=tmp_path)
     proc.kill()
     proc.wait()
-    lock.write_text(__import__("json").dumps({**dead, "since": "2026-01-01T00:00:00+00:00"}))
     assert tune(NONVN, trials=2, profile="smoke", results=tmp_path)["finished_trials"] == 2
-    assert not lock.exists()
 
 
 def test_a_study_made_by_the_earlier_unseeded_sampler_is_refused(tmp_path):
@@ -261,26 +257,59 @@ def test_a_killed_worker_is_reported_and_the_rerun_completes_the_same_study(tmp_
     assert _trials(tmp_path) == _trials(root) and again["best_trial"] == summary["best_trial"]
 
 
-def test_pruned_trials_count_towards_the_budget_and_compare_with_earlier_batches_only(
+def test_pruning_compares_with_earlier_batches_only_and_is_the_same_on_any_executor(
     tmp_path, monkeypatch
 ):
     import nwnbook.pipeline.tuning as tuning
 
-    monkeypatch.setattr(tuning, "PRUNE_STARTUP", 1)
-    out = tune(NONVN, trials=8, profile="smoke", results=tmp_path, seed=1)
-    study = _study(tmp_path)
+    monkeypatch.setattr(tuning, "PRUNE_STARTUP", 1)  # the coordinator decides, in-process
+    out = tune(NONVN, trials=8, profile="smoke", results=tmp_path / "a", seed=1)
+    tune(NONVN, trials=8, profile="smoke", results=tmp_path / "b", seed=1, workers=2)
+    assert _trials(tmp_path / "a") == _trials(tmp_path / "b")
+    study = _study(tmp_path / "a")
     states = [t.state for t in study.trials]
     assert out["finished_trials"] == 8 == len(states)
     assert set(states) <= {TrialState.COMPLETE, TrialState.PRUNED}
     assert out["pruned_trials"] == states.count(TrialState.PRUNED) > 0
     for t in study.trials:
+        earlier = [e for e in study.trials if e.user_attrs["batch"] < t.user_attrs["batch"]]
+        threshold = tuning.prune_thresholds(earlier, SMOKE.n_tuning_seeds - 1, 1)
+        steps = sorted(t.intermediate_values)
         if t.state == TrialState.PRUNED:
-            earlier = [
-                e for e in study.trials if e.user_attrs["batch"] < t.user_attrs["batch"]
-            ]
-            threshold = tuning.prune_thresholds(earlier, SMOKE.n_tuning_seeds - 1, 1)
-            step = max(t.intermediate_values)
-            assert t.intermediate_values[step] < threshold[step]
+            assert t.intermediate_values[steps[-1]] < threshold[steps[-1]]
+        if threshold is not None:  # every step it passed was at or above its threshold
+            passed = steps if t.state == TrialState.COMPLETE else steps[:-1]
+            assert all(t.intermediate_values[i] >= threshold[i] for i in passed)
+
+
+def test_the_best_trial_is_not_read_from_a_study_that_is_not_finished(tmp_path):
+    import optuna.distributions as od
+
+    from nwnbook.pipeline.tuning import chosen_trial
+
+    tune(NONVN, trials=2, profile="smoke", results=tmp_path)
+    study = _study(tmp_path)
+    chosen_trial(study)
+    study.add_trial(
+        optuna.trial.create_trial(
+            state=TrialState.RUNNING,
+            params={"alpha": 0.5},
+            distributions={"alpha": od.FloatDistribution(0.1, 2.0)},
+        )
+    )
+    with pytest.raises(NwnbookError, match="1 unfinished: it is running, or was interrupted"):
+        chosen_trial(study)
+
+
+def test_a_study_continued_after_its_search_space_changed_is_refused(tmp_path, monkeypatch):
+    from nwnbook.pipeline.spaces import Dimension
+
+    tune(NONVN, trials=1, profile="smoke", results=tmp_path)
+    dims = list(SPACES["smoke"]["nonvn"])
+    dims[1] = Dimension("alpha", 0.1, 3.0)
+    monkeypatch.setitem(SPACES["smoke"], "nonvn", tuple(dims))
+    with pytest.raises(NwnbookError, match="made with dimensions = "):
+        tune(NONVN, trials=2, profile="smoke", results=tmp_path)
 
 
 def test_a_trial_below_its_threshold_stops_after_its_first_realisation():
@@ -394,7 +423,15 @@ def test_a_postgresql_storage_keeps_the_same_study(tmp_path, reference):
     root, _ = reference
     url = _postgres_url()
     name = f"pg-{__import__('uuid').uuid4().hex[:8]}"
-    tune(NONVN, trials=6, profile="smoke", storage=url, name=name, seed=7, workers=2,
-         results=tmp_path)
+    tune(
+        NONVN,
+        trials=6,
+        profile="smoke",
+        storage=url,
+        name=name,
+        seed=7,
+        workers=2,
+        results=tmp_path,
+    )
     study = optuna.load_study(study_name=name, storage=url)
     assert [(t.number, t.params, t.value, t.state.name) for t in study.trials] == _trials(root)

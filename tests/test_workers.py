@@ -13,7 +13,7 @@ import pytest
 
 from nwnbook.errors import NwnbookError
 from nwnbook.pipeline.runs import run_many
-from nwnbook.pipeline.workers import is_alive, worker_count, worker_identity
+from nwnbook.pipeline.workers import worker_count, worker_identity
 from nwnbook.task.experiment import ExperimentConfig
 
 CFG = ExperimentConfig("nonvn", 18, n_nodes=40, n_inputs=4, t_train=100, washout=20, horizon=120)
@@ -40,13 +40,11 @@ def test_a_thousand_workers_on_two_runs_start_two():
     ]
 
 
-def test_a_process_is_alive_until_it_exits():
-    assert is_alive(worker_identity()) is True
-    proc = subprocess.Popen([sys.executable, "-c", "pass"])
-    proc.wait()
-    assert is_alive({**worker_identity(), "pid": proc.pid}) is False
-    assert is_alive({"host": "elsewhere", "pid": 1}) is None
-    assert is_alive(None) is None
+def test_a_process_is_named_by_its_host_and_pid():
+    import os
+    import socket
+
+    assert worker_identity() == {"host": socket.gethostname(), "pid": os.getpid()}
 
 
 def _spawned_children(parent: int) -> list[int]:

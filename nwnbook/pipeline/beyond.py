@@ -36,7 +36,6 @@ from ..task.flows import HyperRossler, Lorenz63, Rossler
 from ..task.mackey_glass import MackeyGlass
 from ..task.selection import SELECTIONS
 from ..task.series import SeriesSource
-from .executors import make_executor
 from .layout import ResultsLayout
 from .profiles import Profile
 from .protocol import METHOD_COST, evaluation_plan, run_cached, run_jobs
@@ -131,8 +130,7 @@ def _tuned(cases: dict, results, workers, progress, dask=None, seed=0) -> dict:
         for key, (case, prof) in cases.items()
     }
     order = sorted(requests, key=lambda k: METHOD_COST.get(requests[k].case.method, 2))
-    with make_executor(workers, dask) as ex:
-        jobs = run_jobs([requests[k] for k in order], [], ex, progress, desc="studies")
+    jobs = run_jobs([requests[k] for k in order], [], workers, dask, progress, "studies")
     best = [evaluations[0] for evaluations in jobs.tuned]
     found = dict(zip(order, zip(best, jobs.studies, strict=True), strict=True))
     return {key: Tuned(*found[key]) for key in cases}

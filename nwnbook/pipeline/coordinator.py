@@ -31,7 +31,7 @@ from collections.abc import Callable, Generator
 from dataclasses import dataclass, field
 from typing import Any
 
-from .executors import Executor
+from .executors import Executor, WorkerLost
 
 __all__ = ["Driven", "Stage", "Task", "drive"]
 
@@ -93,8 +93,10 @@ def drive(
     driver go to the executor first (put the longest chains of work first), and no more
     tasks are handed over than the executor has slots, so that a late, urgent stage
     never queues behind filler. Finished tasks are handed to their drivers in the order
-    they were handed over when several finish together. An error in a task (or a lost
-    worker) stops every driver and propagates; what the drivers wrote before is kept.
+    they were handed over when several finish together. An error in a task stops every
+    driver and propagates; a lost worker
+    (:class:`~nwnbook.pipeline.executors.WorkerLost`) does too, after the other tasks
+    that finished with it were handed over. What the drivers wrote before is kept.
     """
     import heapq
 
@@ -140,9 +142,14 @@ def drive(
         hand_over()
         while running:
             done = executor.wait_any(set(running))
+            lost = None
             for future in sorted(done, key=lambda f: running[f][2]):
                 name, i, _ = running.pop(future)
-                value, seconds = future.result()
+                try:
+                    value, seconds = executor.result(future)
+                except WorkerLost as exc:  # hand the others over first, then stop
+                    lost = exc
+                    continue
                 task_s += seconds
                 bar.update(1)
                 job = active[name]
@@ -150,8 +157,10 @@ def drive(
                     job.stage.on_result(i, value, seconds)
                 job.values[i] = value
                 job.left -= 1
-                if job.left == 0:
+                if job.left == 0 and lost is None:
                     advance(name, job.values)
+            if lost is not None:
+                raise lost
             hand_over()
     finally:
         bar.close()

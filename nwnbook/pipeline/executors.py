@@ -94,13 +94,17 @@ class Executor(ABC):
 
     @abstractmethod
     def wait_any(self, futures: set) -> set:
-        """Block until at least one of ``futures`` is done; the done ones.
+        """Block until at least one of ``futures`` is done; the done ones."""
+
+    def result(self, future) -> tuple[Any, float]:
+        """A done future's ``(value, wall_s)``; an error of the task is raised as it is.
 
         Raises
         ------
         WorkerLost
-            When a done future's worker died (the others are left as they are).
+            When the future's worker died.
         """
+        return future.result()
 
     @abstractmethod
     def close(self, abort: bool = False) -> None:
@@ -197,10 +201,12 @@ class ProcessExecutor(Executor):
 
     def wait_any(self, futures: set) -> set:
         done, _ = cf.wait(futures, return_when=cf.FIRST_COMPLETED)
-        for f in done:
-            if isinstance(f.exception(), cf.process.BrokenProcessPool):
-                raise self._worker_lost()
         return done
+
+    def result(self, future) -> tuple[Any, float]:
+        if isinstance(future.exception(), cf.process.BrokenProcessPool):
+            raise self._worker_lost()
+        return future.result()
 
     def _worker_lost(self) -> WorkerLost:
         self._lost = True
@@ -245,6 +251,7 @@ class DaskExecutor(Executor):
                 "(or pip install distributed)"
             ) from None
         self._cluster = None
+        self._submitted: set = set()
         if address == "local":
             n = worker_count(workers, tasks=1 << 30)
             self._cluster = LocalCluster(
@@ -277,29 +284,34 @@ class DaskExecutor(Executor):
         self.slots = int(sum(threads.values()))
 
     def submit(self, fn: Callable, arg: Any, key: str):
-        return self._client.submit(_limited, fn, arg, key=key, pure=False)
+        future = self._client.submit(_limited, fn, arg, key=key, pure=False)
+        self._submitted.add(future)
+        return future
 
     def wait_any(self, futures: set) -> set:
         from distributed import as_completed
 
         next(as_completed(list(futures), loop=self._client.loop, raise_errors=False))
         done = {f for f in futures if f.done()}
-        for f in done:
-            if f.status == "error":
-                exc = f.exception()
-                if type(exc).__name__ == "KilledWorker":
-                    raise WorkerLost(
-                        f"Dask lost the workers of task {f.key} ({exc}); what finished "
-                        "before is kept: rerun the same command to continue"
-                    )
+        self._submitted -= done
         return done
+
+    def result(self, future) -> tuple[Any, float]:
+        if future.status == "error":
+            exc = future.exception()
+            if type(exc).__name__ == "KilledWorker":
+                raise WorkerLost(
+                    f"Dask lost the workers of task {future.key} ({exc}); what finished "
+                    "before is kept: rerun the same command to continue"
+                )
+        return future.result()
 
     def describe(self) -> dict:
         return {**super().describe(), "address": self.address}
 
     def close(self, abort: bool = False) -> None:
-        if abort:  # drop what is queued or running for this client
-            self._client.cancel(list(self._client.futures.values()), force=True)
+        if abort and self._submitted:  # drop what is queued or running
+            self._client.cancel(list(self._submitted), force=True)
         self._client.close()
         if self._cluster is not None:
             self._cluster.close()

@@ -416,32 +416,36 @@ def tuned_driver(
 @dataclass(frozen=True)
 class Jobs:
     """What :func:`run_jobs` did: each study's summary and the evaluations of its trials
-    (in the order of the requests), each group's evaluations, and the
-    :class:`~nwnbook.pipeline.coordinator.Driven` record (wall time, occupancy)."""
+    (in the order of the requests), each group's evaluations, the
+    :class:`~nwnbook.pipeline.coordinator.Driven` record (wall time, occupancy) and what
+    ran the tasks (:meth:`~nwnbook.pipeline.executors.Executor.describe`)."""
 
     studies: list[dict]
     tuned: list[list[Evaluation]]
     groups: list[list[Evaluation]]
     driven: Driven
+    executor: dict
 
 
 def run_jobs(
     requests: Sequence[StudyRequest],
     groups: Sequence[tuple[ResultsLayout, Sequence[EvaluationPlan]]],
-    executor: Executor,
+    workers: int | None = None,
+    dask: str | None = None,
     progress: bool = False,
     desc: str = "tasks",
     sources: Sequence[Sequence[str]] | None = None,
 ) -> Jobs:
     """Studies, each followed by the evaluations of its trials named by its
     ``sources`` (default ``best`` only), and groups of evaluations that need no study,
-    all at once through one executor.
+    all at once on one executor (``workers`` local processes, or the Dask cluster
+    ``dask``), started once every study's lock is held.
 
     The studies' chains go first (their stages wait on each other), the evaluation
     groups fill the workers in between (:func:`nwnbook.pipeline.coordinator.drive`).
     """
-    with coordinate(requests) as storages:
-        sources = sources or [("best",)] * len(requests)
+    sources = sources or [("best",)] * len(requests)
+    with coordinate(requests) as storages, make_executor(workers, dask) as executor:
         drivers: dict = {
             ("study", k): tuned_driver(req, st, src)
             for k, (req, st, src) in enumerate(zip(requests, storages, sources, strict=True))
@@ -455,6 +459,7 @@ def run_jobs(
         tuned=[t[1] for t in tuned],
         groups=[driven.values[("group", k)] for k in range(len(groups))],
         driven=driven,
+        executor=executor.describe(),
     )
 
 
@@ -571,9 +576,8 @@ def reproduce(
         if src not in TUNED_SOURCES
     ]
     asked = [[src for src in own[c] if src in TUNED_SOURCES] for c in tuned]
-    with make_executor(workers, dask) as ex:
-        jobs = run_jobs(requests, [(layout, fixed)], ex, progress, "reproduce", asked)
-        executor = ex.describe()
+    jobs = run_jobs(requests, [(layout, fixed)], workers, dask, progress, "reproduce", asked)
+    executor = jobs.executor
     found = {
         (r.case, src): ev
         for r, srcs, evs in zip(requests, asked, jobs.tuned, strict=True)

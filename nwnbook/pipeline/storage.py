@@ -6,14 +6,13 @@
   lock (``flock``), released by the operating system when its holder dies however it
   dies, so a crash never leaves a lock that later commands wait on; a last line torn
   by a crash is cut off (said in one line) and every complete line is kept.
-- :class:`StudyLock`: one coordinator per study. A second one is refused at once with
-  one line naming the holder (host, pid, since when); a lock whose holder is a dead
-  process of this host is taken over.
+- :class:`StudyLock`: one coordinator per study, by a kernel lock held while it runs.
+  A second one is refused at once with one line naming the holder (host, pid, since
+  when); the lock of a coordinator that died, however it died, is free again.
 """
 
 from __future__ import annotations
 
-import contextlib
 import datetime as _dt
 import fcntl
 import json
@@ -25,23 +24,29 @@ from pathlib import Path
 
 from ..errors import NwnbookError
 from .layout import ResultsLayout
-from .workers import is_alive, worker_identity
+from .workers import worker_identity
 
 __all__ = ["StudyLock", "journal_path", "lock_folder", "make_storage", "repair_journal"]
 
 
 class _FlockLock:
     """The journal's write lock: ``flock`` on ``<journal>.flock`` (Optuna's journal
-    backend calls ``acquire`` and ``release`` around every append)."""
+    backend calls ``acquire`` and ``release`` around every append). With ``repair``,
+    each acquisition first cuts off a torn last line (:func:`_cut_torn_tail`), so that
+    no append lands after the fragment a crashed writer left."""
 
-    def __init__(self, journal: Path):
+    def __init__(self, journal: Path, repair: bool = True):
+        self._journal = Path(journal)
         self._path = Path(f"{journal}.flock")
+        self._repair = repair
         self._fd: int | None = None
 
     def acquire(self) -> bool:
         fd = os.open(self._path, os.O_RDWR | os.O_CREAT, 0o644)
         fcntl.flock(fd, fcntl.LOCK_EX)
         self._fd = fd
+        if self._repair:
+            _report_cut(self._journal, _cut_torn_tail(self._journal))
         return True
 
     def release(self) -> None:
@@ -51,35 +56,51 @@ class _FlockLock:
             self._fd = None
 
 
-def repair_journal(path: Path) -> int:
-    """Cut a last line left without its newline (a write torn by a crash) off the journal
-    at ``path``; the bytes removed (0 when the journal is whole)."""
-    lock = _FlockLock(path)
-    lock.acquire()
+def _cut_torn_tail(path: Path) -> int:
+    """Cut a last line left without its newline off ``path`` (the caller holds the
+    journal lock); the bytes removed."""
     try:
         size = path.stat().st_size
-        if size == 0:
+    except FileNotFoundError:
+        return 0
+    if size == 0:
+        return 0
+    with open(path, "rb+") as f:
+        f.seek(size - 1)
+        if f.read(1) == b"\n":
             return 0
-        with open(path, "rb+") as f:
-            f.seek(size - 1)
-            if f.read(1) == b"\n":
-                return 0
-            # The last complete line ends at the last newline before the end.
-            step, end = 1 << 16, size
-            keep = 0
-            while end > 0:
-                start = max(0, end - step)
-                f.seek(start)
-                chunk = f.read(end - start)
-                i = chunk.rfind(b"\n")
-                if i >= 0:
-                    keep = start + i + 1
-                    break
-                end = start
-            f.truncate(keep)
-            f.flush()
-            os.fsync(f.fileno())
-        return size - keep
+        # The last complete line ends at the last newline before the end.
+        end, keep = size, 0
+        while end > 0:
+            start = max(0, end - (1 << 16))
+            f.seek(start)
+            i = f.read(end - start).rfind(b"\n")
+            if i >= 0:
+                keep = start + i + 1
+                break
+            end = start
+        f.truncate(keep)
+        f.flush()
+        os.fsync(f.fileno())
+    return size - keep
+
+
+def _report_cut(path: Path, cut: int) -> None:
+    if cut:
+        print(
+            f"nwnbook: {path}: removed a torn last line ({cut} bytes, a write cut off by a "
+            "crash); every complete line is kept",
+            file=sys.stderr,
+        )
+
+
+def repair_journal(path: Path) -> int:
+    """Cut a last line left without its newline (a write torn by a crash) off the journal
+    at ``path``, under the journal's lock; the bytes removed (0 when it is whole)."""
+    lock = _FlockLock(path, repair=False)
+    lock.acquire()
+    try:
+        return _cut_torn_tail(Path(path))
     finally:
         lock.release()
 
@@ -105,13 +126,7 @@ def make_storage(storage: str | None, layout: ResultsLayout):
             raise NwnbookError(f"storage {storage!r} cannot be used: {exc}") from exc
     path.parent.mkdir(parents=True, exist_ok=True)
     path.touch()
-    cut = repair_journal(path)
-    if cut:
-        print(
-            f"nwnbook: {path}: removed a torn last line ({cut} bytes, a write cut off by a "
-            "crash); every complete line is kept",
-            file=sys.stderr,
-        )
+    _report_cut(path, repair_journal(path))
     try:
         backend = optuna.storages.journal.JournalFileBackend(str(path), lock_obj=_FlockLock(path))
         store = optuna.storages.JournalStorage(backend)
@@ -147,32 +162,23 @@ def _lock_name(study: str) -> str:
 
 
 class StudyLock:
-    """The right to coordinate study ``name``: a file ``<folder>/<name>.lock`` holding
-    the holder's host, pid and start time, created exclusively.
+    """The right to coordinate study ``name``: a kernel lock (``flock``) on the file
+    ``<folder>/<name>.lock``, held for as long as the coordinator runs, which then
+    writes its host, pid and start time into the file.
 
-    Use as a context manager (or :meth:`acquire` / :meth:`release`). A lock whose holder
-    is a process of this host that no longer exists is taken over; any other existing
-    lock is refused at once (:class:`~nwnbook.errors.NwnbookError`).
+    The operating system releases the lock when its holder dies, however it dies, so a
+    lock left by a dead coordinator is simply taken by the next one. A lock held by a
+    live process is refused at once (:class:`~nwnbook.errors.NwnbookError`) naming the
+    holder. Use as a context manager (or :meth:`acquire` / :meth:`release`).
     """
 
     def __init__(self, folder: Path, name: str):
         self.name = name
         self.path = Path(folder) / f"{_lock_name(name)}.lock"
-        self._held = False
-
-    def _write_new(self) -> bool:
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        me = {**worker_identity(), "since": _dt.datetime.now(_dt.UTC).isoformat(timespec="seconds")}
-        try:
-            fd = os.open(self.path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
-        except FileExistsError:
-            return False
-        with os.fdopen(fd, "w") as f:
-            json.dump(me, f)
-        return True
+        self._fd: int | None = None
 
     def holder(self) -> dict | None:
-        """The holder's record, or None when the lock is free (or unreadable)."""
+        """The last holder's record, or None when there is none (or it is unreadable)."""
         try:
             return json.loads(self.path.read_text())
         except (FileNotFoundError, json.JSONDecodeError, UnicodeDecodeError):
@@ -180,30 +186,31 @@ class StudyLock:
 
     def acquire(self) -> StudyLock:
         """Take the lock, or raise naming its holder."""
-        for _ in range(3):
-            if self._write_new():
-                self._held = True
-                return self
-            holder = self.holder()
-            if holder is None or is_alive(holder) is False:
-                # A dead holder of this host, or a record cut off by a crash: take over.
-                with contextlib.suppress(FileNotFoundError):
-                    self.path.unlink()
-                continue
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            os.close(fd)
+            holder = self.holder() or {}
             raise NwnbookError(
                 f"study {self.name} is being run by another coordinator (host "
-                f"{holder.get('host')}, pid {holder.get('pid')}, since {holder.get('since')});"
-                f" wait for it to finish, or stop it (if it died on another machine, "
-                f"remove {self.path})"
-            )
-        raise NwnbookError(f"could not take the lock {self.path}: it keeps changing hands")
+                f"{holder.get('host', '?')}, pid {holder.get('pid', '?')}, since "
+                f"{holder.get('since', '?')}); wait for it to finish, or stop it"
+            ) from None
+        me = {**worker_identity(), "since": _dt.datetime.now(_dt.UTC).isoformat(timespec="seconds")}
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, json.dumps(me).encode(), 0)
+        os.fsync(fd)
+        self._fd = fd
+        return self
 
     def release(self) -> None:
-        """Give the lock up (only if this object holds it)."""
-        if self._held:
-            with contextlib.suppress(FileNotFoundError):
-                self.path.unlink()
-            self._held = False
+        """Give the lock up (the file stays, holding the last holder's record)."""
+        if self._fd is not None:
+            fcntl.flock(self._fd, fcntl.LOCK_UN)
+            os.close(self._fd)
+            self._fd = None
 
     def __enter__(self) -> StudyLock:
         return self.acquire()

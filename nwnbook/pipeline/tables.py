@@ -185,8 +185,7 @@ def write_tables(
         "# Table 1 recomputed (mean ± s.d. over runs: realisations and their windows)\n\n"
         f"Accuracy = 1 − NRMSE over the first {rows[0]['score_window'] if rows else 100} "
         f"closed-loop steps; evaluation seeds {seeds}; "
-        "a diverged run scores NRMSE 2 (accuracy −1) and JS √ln2.\n\n"
-        + table_markdown(rows)
+        "a diverged run scores NRMSE 2 (accuracy −1) and JS √ln2.\n\n" + table_markdown(rows)
     )
     if meta:
         text += "\nRun: " + json.dumps(meta) + "\n"

@@ -52,6 +52,7 @@ coordinator writes to it; workers, local or on a Dask cluster, only compute.
 from __future__ import annotations
 
 import contextlib
+import json
 import time
 import warnings
 from collections.abc import Generator, Iterator, Sequence
@@ -96,8 +97,10 @@ __all__ = [
 
 STUDY_FORMAT = 2
 """Version of the record a study keeps of how it was made (its user attribute
-``nwnbook``); 2: batched, seeded by (seed, batch), re-scored top trials. A study
-without it was made by the earlier, unreproducible sampler and is refused."""
+``nwnbook``: the case, profile, objective, space and its ranges, first trial, seed,
+batch size, pruning, re-scoring); 2: batched, seeded by (seed, batch), re-scored top
+trials. A study without it was made by the earlier, unreproducible sampler and is
+refused."""
 PRUNE_STARTUP = 8
 """Completed trials of earlier batches before a trial can be pruned."""
 FINISHED = ("COMPLETE", "PRUNED")
@@ -115,10 +118,11 @@ def study_name(case: Case, space: str, profile: Profile, ridge_search: str = "tp
 def run_score(result: ExperimentResult) -> float:
     """A tuning run's score: accuracy over the score window, or ``1 - NRMSE_DIVERGED``
     (-1) when the run diverged anywhere in its horizon (the profile's ``tuning_horizon``),
-    even after the score window."""
-    if result.metrics["diverged"]:
+    even after the score window, or its accuracy is not finite."""
+    accuracy = float(result.metrics[metric_key("accuracy", result.config.score_window)])
+    if result.metrics["diverged"] or not np.isfinite(accuracy):
         return 1.0 - NRMSE_DIVERGED
-    return float(result.metrics[metric_key("accuracy", result.config.score_window)])
+    return accuracy
 
 
 @dataclass(frozen=True)
@@ -284,17 +288,23 @@ def propose(history, dims, batch: int, size: int, seed: int, start: dict) -> lis
     """
     import optuna
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
-        sampler = optuna.samplers.TPESampler(seed=sampler_seed(seed, batch), constant_liar=True)
-        mem = optuna.create_study(direction="maximize", sampler=sampler)
-        mem.add_trials(history)
-        if batch == 0:
-            mem.enqueue_trial(start)
-        out = []
-        for _ in range(size):
-            trial = mem.ask()
-            out.append({d.name: d.suggest(trial) for d in dims})
+    verbosity = optuna.logging.get_verbosity()
+    optuna.logging.set_verbosity(optuna.logging.WARNING)  # no line per in-memory copy
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+            seeded = sampler_seed(seed, batch)
+            sampler = optuna.samplers.TPESampler(seed=seeded, constant_liar=True)
+            mem = optuna.create_study(direction="maximize", sampler=sampler)
+            mem.add_trials(history)
+            if batch == 0:
+                mem.enqueue_trial(start)
+            out = []
+            for _ in range(size):
+                trial = mem.ask()
+                out.append({d.name: d.suggest(trial) for d in dims})
+    finally:
+        optuna.logging.set_verbosity(verbosity)
     return out
 
 
@@ -392,6 +402,11 @@ class StudyRequest:
             "prune": self.prune,
             "rescore_top": p.rescore_top,
             "rescore_seeds": list(p.rescore_seeds),
+            "dimensions": [
+                [d.name, d.low, d.high, d.log, d.integer]
+                for d in searched(self.space, self.case.method, self.ridge_search)
+            ],
+            "start": start_params(self.case, p, self.space, self.ridge_search),
         }
 
 
@@ -407,7 +422,7 @@ def _open_study(req: StudyRequest, storage):
         load_if_exists=True,
         sampler=optuna.samplers.RandomSampler(seed=0),  # never asked: tell only
     )
-    want = req.record()
+    want = json.loads(json.dumps(req.record()))  # as the storage gives it back
     have = study.user_attrs.get("nwnbook")
     if have is None:
         if study.get_trials(deepcopy=False):
@@ -504,10 +519,13 @@ def chosen_trial(study):
     if not complete:
         raise NwnbookError(f"study {study.study_name!r} has no completed trial yet")
     selection = study.user_attrs.get("selection")
-    if selection is None:
+    finished = study.get_trials(deepcopy=False, states=_states())
+    unfinished = len(study.get_trials(deepcopy=False)) - len(finished)
+    if selection is None or unfinished or selection["finished_trials"] != len(finished):
         raise NwnbookError(
-            f"study {study.study_name!r} has not chosen its best trial yet (it was "
-            "interrupted before re-scoring): rerun the same tune or reproduce command"
+            f"study {study.study_name!r} has not chosen its best trial among its "
+            f"{len(finished)} finished trials ({unfinished} unfinished: it is running, or "
+            "was interrupted before re-scoring): rerun the same tune or reproduce command"
         )
     (trial,) = [t for t in complete if t.number == selection["best_trial"]]
     return trial, selection
@@ -609,6 +627,10 @@ def _rescore(req: StudyRequest, study) -> Generator[Stage, list, None]:
         for t in top
         if str(t.number) in done
     ]
+    # Only the trials of this choice (an extended study's earlier top may have left it).
+    study.set_user_attr(
+        "rescore", {str(t.number): done[str(t.number)] for t in top if str(t.number) in done}
+    )
     study.set_user_attr(
         "selection",
         {
@@ -742,7 +764,8 @@ def tune(
         results=results,
     )
     check_int("workers", workers, low=1)
-    with make_executor(workers, dask) as executor, coordinate([req]) as (storage,):
+    # The lock first: a second coordinator is refused before any worker starts.
+    with coordinate([req]) as (storage,), make_executor(workers, dask) as executor:
         driven = drive({"study": study_driver(req, storage)}, executor, progress, "trials")
     summary = driven.values["study"]
     return {

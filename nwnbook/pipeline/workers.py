@@ -10,9 +10,8 @@ processes here:
 - :func:`die_with_parent`, called first in every worker, asks Linux to kill the worker
   when its parent exits, whatever signal ends the parent (``prctl(PR_SET_PDEATHSIG)``);
   elsewhere it does nothing and the parent's own cleanup must suffice;
-- :func:`worker_identity` names a process (host, pid and start time) so that a lock
-  left by a process that died can be recognised (:func:`is_alive`), even after its pid
-  was given to another process.
+- :func:`worker_identity` names a process (host and pid): the holder a study lock
+  names.
 
 Examples
 --------
@@ -31,11 +30,10 @@ import os
 import signal
 import socket
 import sys
-from pathlib import Path
 
 from ..errors import check_int
 
-__all__ = ["die_with_parent", "is_alive", "spawn_context", "worker_count", "worker_identity"]
+__all__ = ["die_with_parent", "spawn_context", "worker_count", "worker_identity"]
 
 _PR_SET_PDEATHSIG = 1
 
@@ -72,35 +70,6 @@ def die_with_parent() -> None:
         os._exit(1)
 
 
-def _start_ticks(pid: int) -> int | None:
-    """When process ``pid`` started, in clock ticks since boot (Linux), else None."""
-    try:
-        stat = Path(f"/proc/{pid}/stat").read_text()
-    except OSError:
-        return None
-    # The command name (field 2) may hold spaces; field 22 counts from after it.
-    return int(stat.rsplit(")", 1)[1].split()[19])
-
-
 def worker_identity() -> dict:
-    """``{"host": ..., "pid": ..., "started": ...}`` of this process (``started``: its
-    start time in clock ticks since boot on Linux, else None)."""
-    pid = os.getpid()
-    return {"host": socket.gethostname(), "pid": pid, "started": _start_ticks(pid)}
-
-
-def is_alive(identity: dict | None) -> bool | None:
-    """Whether the process named by :func:`worker_identity` still runs: ``True`` or
-    ``False`` on this host, ``None`` (unknown) for another host or no identity. A live
-    process with the same pid but another start time is another process (``False``)."""
-    if not identity or identity.get("host") != socket.gethostname():
-        return None
-    pid = int(identity["pid"])
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        pass
-    started = identity.get("started")
-    return started is None or _start_ticks(pid) in (None, started)
+    """``{"host": ..., "pid": ...}`` of this process (the holder a study lock names)."""
+    return {"host": socket.gethostname(), "pid": os.getpid()}
