@@ -142,7 +142,8 @@ display(Markdown("\n".join(items)))
 
 # %% [markdown]
 # Mean ± s.d. over the evaluation realisations of the {glue:text}`summary-profile`
-# profile (the paper: 10 realisations). *Tuned* is the best trial of each Optuna study,
+# profile (the paper: 10 realisations). *Tuned* is the best trial of each Optuna study
+# (chosen after re-scoring its top trials on more tuning realisations: {doc}`05_tuning`),
 # *defaults* the hand-picked `nwnbook.task.paper.DEFAULTS`; a diverged run counts as
 # accuracy −1 and JS $\sqrt{\ln 2}$. The full tables, with train accuracy, floors and
 # valid prediction times, are in `results/<profile>/table1.md` and in the chapter on VN

@@ -96,20 +96,17 @@ def test_a_study_continued_to_more_trials_equals_one_run_to_them_at_once(tmp_pat
 
 
 def _kill_mid_batch(proc: subprocess.Popen, root: Path, sig: int) -> None:
-    """Send ``sig`` once the study holds a told trial beside a running one of the same
-    batch (a batch half done)."""
+    """Send ``sig`` once the study holds a finished trial and a running one: a batch
+    asked and not yet all told, after at least one trial was."""
     journal = ResultsLayout(root, "smoke").journal
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and proc.poll() is None:
         if journal.exists():
             try:
-                trials = _study(root).trials
+                states = {t.state.is_finished() for t in _study(root).trials}
             except KeyError:  # not created yet
-                trials = []
-            batches: dict = {}
-            for t in trials:
-                batches.setdefault(t.user_attrs.get("batch"), set()).add(t.state.is_finished())
-            if any(states == {True, False} for states in batches.values()):
+                states = set()
+            if states == {True, False}:
                 proc.send_signal(sig)
                 return
         time.sleep(0.01)
