@@ -114,20 +114,41 @@ def case_record(case, profile, layout: ResultsLayout) -> dict:
     return out
 
 
-def run_record(layout: ResultsLayout) -> dict:
-    """The first ``reproduce`` call of a results folder: wall, CPU, executor, occupancy."""
-    first = json.loads(layout.reproduce_log.read_text())["history"][0]["provenance"]
-    keys = ("wall_s", "cpu_s", "executor", "slots", "address", "task_s", "tasks", "occupancy")
+def run_record(layout: ResultsLayout, interrupted: list[dict] | None = None) -> dict:
+    """The ``reproduce`` calls of a results folder: wall, CPU, executor, occupancy.
+
+    The first call that finished gives command, executor and occupancy; ``wall_s`` and
+    ``cpu_s`` add every finished call. A call that was stopped before it finished left no
+    entry in ``reproduce.json``: ``interrupted`` adds such sittings, each ``{"wall_s": …,
+    "source": …}`` naming where its time was read (e.g. a log's timestamps)."""
+    history = [h["provenance"] for h in json.loads(layout.reproduce_log.read_text())["history"]]
+    first = history[0]
+    keys = ("executor", "slots", "address", "task_s", "tasks", "occupancy")
+    sittings = [dict(i) for i in interrupted or []]
+    sittings += [
+        {
+            "wall_s": h["wall_s"],
+            "cpu_s": h["cpu_s"],
+            "source": "reproduce.json",
+            "git_commit": h["git_commit"],
+            "date": h["date"],
+        }
+        for h in history
+    ]
     return {
         "results": relative(layout.base),
         "command": first["command"],
+        "wall_s": sum(x["wall_s"] for x in sittings),
+        "cpu_s": sum(h["cpu_s"] for h in history),
+        "cpu_s_covers": "the sittings recorded in reproduce.json",
+        "sittings": sittings,
         **{k: first[k] for k in keys if k in first},
         "git_commit": first["git_commit"],
         "date": first["date"],
     }
 
 
-def compare(profile, a: ResultsLayout, b: ResultsLayout, cases) -> dict:
+def compare(profile, a: ResultsLayout, b: ResultsLayout, cases, interrupted=None) -> dict:
     """Table 1 Markdown byte for byte, and every study's fingerprint, of two runs."""
     md = [(x.base / "table1.md").read_bytes() for x in (a, b)]
     studies = {}
@@ -135,7 +156,7 @@ def compare(profile, a: ResultsLayout, b: ResultsLayout, cases) -> dict:
         prints = [study_fingerprint(load_study(case, profile, x)) for x in (a, b)]
         studies[case.slug] = prints[0] == prints[1]
     return {
-        "other": run_record(b),
+        "other": run_record(b, interrupted),
         "table1_md_sha256": [hashlib.sha256(m).hexdigest() for m in md],
         "table1_md_identical": md[0] == md[1],
         "studies_identical": studies,
@@ -149,7 +170,24 @@ def main() -> None:
     ap.add_argument("--compare", help="results root of a second run of the same command")
     ap.add_argument("--choice", action="store_true", help="also record choice_effects")
     ap.add_argument("--out", required=True, help="output path without suffix")
+    ap.add_argument(
+        "--interrupted",
+        nargs=2,
+        action="append",
+        metavar=("WALL_S", "SOURCE"),
+        help="a sitting of --results stopped before it finished: its wall time and where "
+        "that was read (repeatable)",
+    )
+    ap.add_argument(
+        "--other-interrupted",
+        nargs=2,
+        action="append",
+        metavar=("WALL_S", "SOURCE"),
+        help="the same for a sitting of --compare",
+    )
     args = ap.parse_args()
+    interrupted = [{"wall_s": float(w), "source": src} for w, src in args.interrupted or []]
+    other_stops = [{"wall_s": float(w), "source": src} for w, src in args.other_interrupted or []]
     profile = get_profile(args.profile)
     layout = ResultsLayout(Path(args.results), profile.name)
     cases = CASES + BASELINE_CASES
@@ -167,13 +205,25 @@ def main() -> None:
             "space": profile.space,
             "ridge_search": profile.ridge_search,
         },
-        "run": run_record(layout),
+        "run": run_record(layout, interrupted),
         "table1": relative(layout.base / "table1.md"),
         "cases": [case_record(c, profile, layout) for c in cases],
     }
+    # Every task's own wall time, from the studies and evaluations themselves (a
+    # sitting stopped before it finished left no occupancy of its own in the log).
+    task_s = sum(
+        c["trial_wall_s_total"]
+        + c["rescore_wall_s_total"]
+        + sum(e["run_wall_s_total"] for e in c["evaluations"].values())
+        for c in record["cases"]
+    )
+    record["run"]["task_s_total"] = task_s
+    record["run"]["occupancy_all_sittings"] = task_s / (
+        record["run"]["wall_s"] * record["run"]["slots"]
+    )
     if args.compare:
         other = ResultsLayout(Path(args.compare), profile.name)
-        record["comparison"] = compare(profile, layout, other, cases)
+        record["comparison"] = compare(profile, layout, other, cases, other_stops)
     if args.choice:
         effects = choice_effects(profile, layout, CASES, progress=True)
         record["choice_effects"] = {
@@ -187,10 +237,26 @@ def main() -> None:
 
 def _run_line(run: dict) -> str:
     occupancy = f", workers {100 * run['occupancy']:.1f} % busy" if "occupancy" in run else ""
+    sittings = run["sittings"]
+    parts = (
+        ""
+        if len(sittings) == 1
+        else " in {} sittings ({})".format(
+            len(sittings),
+            " + ".join(f"{x['wall_s'] / 60:.1f} min, {x['source']}" for x in sittings),
+        )
+    )
+    if "occupancy_all_sittings" in run:
+        occupancy += (
+            f"; the tasks' own times sum to {run['task_s_total'] / 60:.1f} min, "
+            f"{100 * run['occupancy_all_sittings']:.1f} % of {run.get('slots')} slots over "
+            "the whole wall time"
+        )
     return (
-        f"`{run['command']}`: {run['wall_s'] / 60:.1f} min wall, {run['cpu_s'] / 60:.1f} min "
-        f"CPU on {run.get('slots')} slots ({run.get('executor')}){occupancy} (commit "
-        f"{run['git_commit'][:7]}, {run['date']})"
+        f"`{run['command']}`: {run['wall_s'] / 60:.1f} min wall{parts}; "
+        f"{run['cpu_s'] / 60:.1f} min CPU ({run['cpu_s_covers']}) on {run.get('slots')} "
+        f"slots ({run.get('executor')}){occupancy}; commit {run['git_commit'][:7]}, "
+        f"{run['date']}"
     )
 
 
