@@ -54,7 +54,9 @@
 # finished.
 
 # %% tags=["remove-cell"]
+import json
 import warnings
+from pathlib import Path
 
 from tqdm import TqdmWarning
 
@@ -64,7 +66,12 @@ from IPython.display import Markdown, display
 from myst_nb import glue
 from optuna.trial import TrialState
 
-from nwnbook.pipeline.choice import choice_effects, rescored_trials, selection_bias
+from nwnbook.pipeline.choice import (
+    choice_effects,
+    recorded_effects,
+    rescored_trials,
+    selection_bias,
+)
 from nwnbook.pipeline.protocol import load_evaluation, reproduce
 from nwnbook.pipeline.spaces import SPACES
 from nwnbook.pipeline.storage import make_storage
@@ -221,6 +228,55 @@ display(Markdown(markdown_table(header, rows)))
 # Paired differences in accuracy over T = 100 (mean ± s.d. over the evaluation runs;
 # s.e.: standard error of the re-scored choice's mean). A positive value: tuning beat
 # the hand-picked defaults on realisations it never saw.
+#
+# At the paper's budget the same comparison is read from two committed records of a
+# whole `nwnbook reproduce --profile paper`: before these studies were deterministic
+# and re-scored (`studies/results/2026-12-16-paper-profile-3.json`, the best tuning
+# score of a study whose trials depended on the host and on which worker finished
+# first) and after (`studies/results/2026-12-20-paper-profile-determinism.json`):
+
+# %% tags=["hide-input"]
+RECORDS = Path("..") / "studies" / "results"
+before, after = (
+    recorded_effects(json.loads((RECORDS / f"{name}.json").read_text()))
+    for name in ("2026-12-16-paper-profile-3", "2026-12-20-paper-profile-determinism")
+)
+
+
+def mean_se(value: tuple) -> str:
+    mean, se = value
+    return f"{mean:+.3f}" + ("" if se is None else f" (s.e. {se:.3f})")
+
+
+rows = [
+    [
+        case_label(c),
+        mean_se(before[c.slug]["best"]),
+        mean_se(after[c.slug]["best-tuning"]),
+        mean_se(after[c.slug]["best"]),
+    ]
+    for c in CASES
+]
+header = ["case", "before: best tuning score", "after: best tuning score"]
+header += ["after: re-scored choice"]
+display(Markdown(markdown_table(header, rows)))
+beaten = [case_label(c) for c in CASES if after[c.slug]["best"][0] > 2 * after[c.slug]["best"][1]]
+glue(
+    "paper-tuning-verdict",
+    (
+        f"beats the defaults by more than two standard errors only for {', '.join(beaten)}"
+        if beaten
+        else "beats the defaults by more than two standard errors in no case"
+    ),
+    display=False,
+)
+
+# %% [markdown]
+# Tuned minus defaults, accuracy over T = 100, ten evaluation runs per case (the
+# earlier record keeps only the means). At the paper's budget the re-scored choice
+# {glue:text}`paper-tuning-verdict`; the two records' evaluation runs are not the same
+# (the defaults' own accuracy moved between them), so a difference between the columns
+# is a difference of protocols, not of the same runs.
 #
 # ## Chosen hyperparameters
 #

@@ -8,7 +8,9 @@ trials on further tuning realisations (:mod:`nwnbook.pipeline.tuning`). Here:
 - :func:`selection_bias`: tuning score minus re-score over the re-scored trials;
 - :func:`choice_effects`: tuned minus defaults on the evaluation realisations, run by
   run, for the re-scored choice (``best``) and for the best tuning score alone
-  (``best-tuning``, the choice without re-scoring).
+  (``best-tuning``, the choice without re-scoring);
+- :func:`recorded_effects`: the same, read from a committed record of a whole
+  ``nwnbook reproduce`` (``studies/record_reproduction.py``), old or new.
 """
 
 from __future__ import annotations
@@ -23,7 +25,14 @@ from .protocol import evaluation_plan, run_cached
 from .records import Stat
 from .sweeps import paired_effect
 
-__all__ = ["CHOICES", "Rescored", "choice_effects", "rescored_trials", "selection_bias"]
+__all__ = [
+    "CHOICES",
+    "Rescored",
+    "choice_effects",
+    "recorded_effects",
+    "rescored_trials",
+    "selection_bias",
+]
 
 CHOICES = ("best", "best-tuning")
 """The tuned sources :func:`choice_effects` compares with the defaults."""
@@ -102,4 +111,41 @@ def choice_effects(
         evs = dict(zip(sources, (next(found) for _ in sources), strict=True))
         key = metric_key("accuracy", evs["default"].records[0].config.score_window)
         out[case] = {src: paired_effect(evs["default"], evs[src], key) for src in CHOICES}
+    return out
+
+
+def recorded_effects(record: dict) -> dict[str, dict[str, tuple[float, float | None]]]:
+    """Tuned minus defaults in accuracy over T = 100 on the evaluation realisations, by
+    case slug and source, as (mean, standard error), from a record of
+    ``studies/record_reproduction.py``: its paired :func:`choice_effects` where it holds
+    them (``best`` and ``best-tuning``), else (a record made before re-scoring) ``best``
+    as the difference of the tuned and default evaluations' means over the same runs
+    (the mean of the paired differences; its standard error is not in such a record).
+
+    Examples
+    --------
+    >>> old = {"cases": [{"method": "vn", "tau": 18, "evaluations": {
+    ...     "best": {"summary": {"accuracy_100": {"mean": 0.85}}},
+    ...     "default": {"summary": {"accuracy_100": {"mean": 0.89}}}}}]}
+    >>> mean, se = recorded_effects(old)["vn-tau18"]["best"]
+    >>> round(mean, 3), se
+    (-0.04, None)
+    >>> stat = Stat.of([0.02, -0.01, 0.0, -0.025])
+    >>> new = {"choice_effects": {"vn-tau18": {"best": stat.to_json()}}}
+    >>> recorded_effects(new)["vn-tau18"]["best"] == (stat.mean, stat.se)
+    True
+    """
+    if "choice_effects" in record:
+        return {
+            slug: {src: (st["mean"], Stat.from_json(st).se) for src, st in effects.items()}
+            for slug, effects in record["choice_effects"].items()
+        }
+    out = {}
+    for case in record["cases"]:
+        evs = case["evaluations"]
+        if "best" in evs and "default" in evs:
+            tuned, default = (
+                evs[s]["summary"]["accuracy_100"]["mean"] for s in ("best", "default")
+            )
+            out[Case(case["method"], case["tau"]).slug] = {"best": (tuned - default, None)}
     return out
