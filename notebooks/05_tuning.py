@@ -72,6 +72,7 @@ from nwnbook.pipeline.choice import (
     rescored_trials,
     selection_bias,
 )
+from nwnbook.pipeline.profiles import get_profile
 from nwnbook.pipeline.protocol import load_evaluation, reproduce
 from nwnbook.pipeline.spaces import SPACES
 from nwnbook.pipeline.storage import make_storage
@@ -261,6 +262,7 @@ header = ["case", "before: best tuning score", "after: best tuning score"]
 header += ["after: re-scored choice"]
 display(Markdown(markdown_table(header, rows)))
 beaten = [case_label(c) for c in CASES if after[c.slug]["best"][0] > 2 * after[c.slug]["best"][1]]
+glue("paper-eval-runs", get_profile("paper").n_eval_seeds, display=False)
 glue(
     "paper-tuning-verdict",
     (
@@ -272,11 +274,11 @@ glue(
 )
 
 # %% [markdown]
-# Tuned minus defaults, accuracy over T = 100, ten evaluation runs per case (the
-# earlier record keeps only the means). At the paper's budget the re-scored choice
-# {glue:text}`paper-tuning-verdict`; the two records' evaluation runs are not the same
-# (the defaults' own accuracy moved between them), so a difference between the columns
-# is a difference of protocols, not of the same runs.
+# Tuned minus defaults, accuracy over T = 100, {glue:text}`paper-eval-runs` evaluation
+# runs per case (the earlier record keeps only the means). At the paper's budget the
+# re-scored choice {glue:text}`paper-tuning-verdict`; the two records' evaluation runs
+# are not the same (the defaults' own accuracy moved between them), so a difference
+# between the columns is a difference of protocols, not of the same runs.
 #
 # ## Chosen hyperparameters
 #

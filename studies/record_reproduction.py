@@ -236,7 +236,11 @@ def main() -> None:
 
 
 def _run_line(run: dict) -> str:
-    occupancy = f", workers {100 * run['occupancy']:.1f} % busy" if "occupancy" in run else ""
+    occupancy = (
+        f", workers {100 * run['occupancy']:.1f} % busy in the first recorded sitting"
+        if "occupancy" in run
+        else ""
+    )
     sittings = run["sittings"]
     parts = (
         ""
